@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.25)
+project(solwave VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Bit-for-bit: REAL arithmetic must be IEEE single precision in the
+# FORTRAN's order on every x86-64, so no contraction into FMA and no
+# fast-math; no -march=native either.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(port)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,62 @@
+// The line printer: formatted output statements (PRINT fmt, list) building
+// records, and the sink the records go to.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+#include "dialect.hpp"
+#include "format.hpp"
+
+namespace solwave::fio {
+
+// Failure to write the printout (a full disk, a closed file).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Collects records, each ended by '\n'. With a FILE* it writes through a
+// buffer; without one it keeps the whole printout for text().
+class Printer {
+ public:
+  explicit Printer(Dialect dialect, std::FILE* out = nullptr);
+  Printer(const Printer&) = delete;
+  Printer& operator=(const Printer&) = delete;
+  ~Printer();  // flushes, ignoring errors
+
+  Dialect dialect() const { return dialect_; }
+  void write_record(std::string_view record);
+  void flush();  // throws OutputError
+  const std::string& text() const { return buffer_; }  // without a FILE*
+
+ private:
+  Dialect dialect_;
+  std::FILE* out_;
+  std::string buffer_;
+};
+
+// One PRINT statement: construct, put() each item of the list in order,
+// then end(), which writes the last record.
+class PrintStatement : private FormatContext {
+ public:
+  PrintStatement(Printer& printer, const Format& format);
+  void put(int value);
+  void put(float value);
+  void put(double value);
+  void end();
+
+ private:
+  void literal(std::string_view text) override;
+  void skip(int n) override;
+  void next_record() override;
+
+  Printer& printer_;
+  FormatCursor cursor_;
+  std::string record_;
+  std::size_t position_ = 0;  // column where the next character goes (0-based)
+  bool ended_ = false;
+};
+
+}  // namespace solwave::fio
