@@ -17,6 +17,8 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(port)
+# The command comes last: it links every engine the libraries above define.
+add_subdirectory(port/cli)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -11,3 +11,49 @@ function(add_solwave_test name)
 endfunction()
 
 add_subdirectory(fortran_io)
+
+# Shared by the golden and cross-check tests: engines in-process, programs
+# as child processes.
+add_library(solwave_test_support STATIC support/engines.cpp support/compare.cpp)
+target_include_directories(solwave_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(solwave_test_support PUBLIC solwave_literal solwave_core fmt::fmt)
+
+add_solwave_test(golden_test SOURCES golden/golden_test.cpp LIBS solwave_test_support)
+
+# The reference builds of legacy/solwave.f, when gfortran and f2c are here.
+find_program(GFORTRAN_PROGRAM gfortran)
+find_program(F2C_PROGRAM f2c)
+find_library(F2C_LIBRARY f2c)
+set(SOLWAVE_REFERENCE_DIR ${PROJECT_BINARY_DIR}/legacy)
+if(GFORTRAN_PROGRAM AND F2C_PROGRAM AND F2C_LIBRARY)
+  set(reference_programs "")
+  foreach(ref gfortran f2c gfortran-bz f2c-bz)
+    list(APPEND reference_programs ${SOLWAVE_REFERENCE_DIR}/solwave-${ref})
+  endforeach()
+  add_custom_command(
+    OUTPUT ${reference_programs}
+    COMMAND ${PROJECT_SOURCE_DIR}/legacy/build.sh ${SOLWAVE_REFERENCE_DIR}
+            gfortran f2c gfortran-bz f2c-bz
+    DEPENDS ${PROJECT_SOURCE_DIR}/legacy/solwave.f ${PROJECT_SOURCE_DIR}/legacy/build.sh
+    COMMENT "Building the gfortran and f2c references from legacy/solwave.f")
+  add_custom_target(legacy_references ALL DEPENDS ${reference_programs})
+else()
+  message(STATUS "gfortran or f2c missing: the cross-check will skip")
+endif()
+
+add_solwave_test(crosscheck_test
+  SOURCES crosscheck/crosscheck_test.cpp crosscheck/deck_generator.cpp
+  LIBS solwave_test_support)
+target_compile_definitions(crosscheck_test PRIVATE
+  SOLWAVE_REFERENCE_DIR="${SOLWAVE_REFERENCE_DIR}")
+
+# Regenerates golden/ from the references (never run by the tests).
+add_custom_target(golden COMMAND ${PROJECT_SOURCE_DIR}/golden/regenerate.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL)
+
+add_solwave_test(cli_test SOURCES cli/cli_test.cpp LIBS solwave_test_support)
+add_dependencies(cli_test solwave)
+target_compile_definitions(cli_test PRIVATE SOLWAVE_BINARY="$<TARGET_FILE:solwave>"
+  SOLWAVE_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(core)

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "dialect.hpp"
+#include "edit_input.hpp"
 #include "format.hpp"
 
 namespace solwave::fio {
@@ -59,6 +60,10 @@ class ReadStatement : private FormatContext {
   void skip(int n) override;
   void next_record() override;
   std::string_view take_field(const DataEdit& edit, std::string_view variable);
+  DataEdit next_edit(char descriptor, const char* item, std::string_view variable);
+  void fetch_card();
+  [[noreturn]] void bad_field(const char* what, const InputConversionError& error) const;
+  std::string format_citation() const;  // "FORMAT 1001 (16I5)"
 
   CardReader& reader_;
   FormatCursor cursor_;
@@ -67,6 +72,8 @@ class ReadStatement : private FormatContext {
   std::string card_;
   std::size_t column_ = 0;  // 0-based position of the next field
   bool have_card_ = false;
+  bool ended_ = false;
+  std::string_view variable_;  // the item being read, for messages
   FieldLocation last_field_;
 };
 

@@ -8,6 +8,7 @@
 // and the cursor reverts to the last top-level group (X3.9-1978 13.3).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,10 +83,15 @@ class FormatCursor {
     std::size_t open;  // token index of '('
     int repeats_left;
   };
+  // Walks to the next data edit (true, position_ on it) or, when finishing,
+  // to the final ')' (false); calls back for all it passes.
+  bool walk(FormatContext& context, bool finishing);
+
   const Format* format_;
   std::size_t position_ = 0;
   int data_repeats_left_ = 0;
   std::vector<Frame> stack_;
+  bool finished_ = false;
 };
 
 }  // namespace solwave::fio

@@ -1,0 +1,157 @@
+// The deck and the READ statements that consume it.
+//
+// As gfortran 12 reads a formatted sequential file (measured with
+// probe_read.f on read.deck): a card shorter than the format is padded
+// with blanks; a comma inside a numeric field ends that field and the next
+// field starts after it; "\r\n" ends a card like "\n"; a last line without
+// "\n" is still a card; each READ consumes at least one card, even with an
+// empty list; a list longer than the format reverts and reads the next
+// card (X3.9-1978 13.3). Under BlankMode::zero a card shorter than 80
+// columns is padded to 80 before reading, so that, as on a FORTRAN 66
+// card reader, every blank column of the card is a zero.
+#include "card_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <utility>
+
+#include "deck_error.hpp"
+
+namespace solwave::fio {
+
+namespace {
+constexpr std::size_t card_columns = 80;
+
+std::string_view trim_blanks(std::string_view text) {
+  std::size_t first = text.find_first_not_of(' ');
+  if (first == std::string_view::npos) return {};
+  return text.substr(first, text.find_last_not_of(' ') - first + 1);
+}
+}  // namespace
+
+CardReader::CardReader(std::istream& in, std::string deck_name, BlankMode blank_mode)
+    : in_(&in), deck_name_(std::move(deck_name)), blank_mode_(blank_mode) {}
+
+std::optional<std::string> CardReader::next_card() {
+  std::string line;
+  // getline fails only when it extracts nothing at the end of the stream,
+  // so a final line without '\n' is still returned.
+  if (!std::getline(*in_, line)) return std::nullopt;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  ++cards_read_;
+  return line;
+}
+
+ReadStatement::ReadStatement(CardReader& reader, const Format& format, std::string_view label)
+    : reader_(reader), cursor_(format), format_(format), label_(label) {}
+
+std::string ReadStatement::format_citation() const {
+  if (label_.empty()) return "FORMAT " + format_.text();
+  return fmt::format("FORMAT {} {}", label_, format_.text());
+}
+
+void ReadStatement::fetch_card() {
+  std::optional<std::string> card = reader_.next_card();
+  if (!card) {
+    std::string needs = variable_.empty()
+                            ? std::string("a card, even for an empty list")
+                            : fmt::format("a card for {}", variable_);
+    std::string label = label_.empty() ? std::string() : " " + label_;
+    throw DeckError(reader_.deck_name(), reader_.cards_read() + 1, 1,
+                    fmt::format("end of deck: READ{} needs {}; FORMAT{} is {}", label, needs,
+                                label, format_.text()));
+  }
+  card_ = std::move(*card);
+  if (reader_.blank_mode() == BlankMode::zero && card_.size() < card_columns)
+    card_.resize(card_columns, ' ');
+  have_card_ = true;  // column_ stays: an nX before the first field counts
+}
+
+void ReadStatement::literal(std::string_view text) {
+  // X3.9-1978 forbids a literal in an input format (gfortran stops with
+  // "Constant string in input format"); here it just skips its width.
+  skip(static_cast<int>(text.size()));
+}
+
+void ReadStatement::skip(int n) { column_ += static_cast<std::size_t>(n); }
+
+void ReadStatement::next_record() {
+  if (!have_card_) fetch_card();  // a record passed over is still consumed
+  have_card_ = false;
+  column_ = 0;
+}
+
+std::string_view ReadStatement::take_field(const DataEdit& edit, std::string_view variable) {
+  if (!have_card_) fetch_card();
+  std::size_t first = column_;
+  std::size_t start = std::min(first, card_.size());
+  std::size_t stop = std::min(first + static_cast<std::size_t>(edit.width), card_.size());
+  std::size_t last_column = first + static_cast<std::size_t>(edit.width);  // 1-based, inclusive
+  std::size_t comma = card_.find(',', start);
+  if (comma < stop) {
+    stop = comma;
+    last_column = comma;
+    column_ = comma + 1;  // the next field starts after the comma
+  } else {
+    column_ = first + static_cast<std::size_t>(edit.width);
+  }
+  // Past the end of a short card the field is cut short: the missing
+  // columns are blanks that read as nothing, as gfortran pads a record.
+  std::string_view field(card_.data() + start, stop - start);
+  last_field_ = FieldLocation{reader_.cards_read(), static_cast<int>(first) + 1,
+                              static_cast<int>(last_column), std::string(field),
+                              std::string(variable)};
+  return field;
+}
+
+DataEdit ReadStatement::next_edit(char descriptor, const char* item, std::string_view variable) {
+  variable_ = variable;
+  DataEdit edit = cursor_.next_data_edit(*this);
+  if (edit.descriptor != descriptor)
+    throw std::logic_error(fmt::format("{} {} read by {}{} of {}", item, variable,
+                                       edit.descriptor, edit.width, format_citation()));
+  return edit;
+}
+
+void ReadStatement::bad_field(const char* what, const InputConversionError& error) const {
+  const FieldLocation& at = last_field_;
+  throw DeckError(reader_.deck_name(), at.card, at.first_column + error.column_in_field,
+                  fmt::format("bad {} \"{}\" in columns {}-{} read as {} by {}: {}", what,
+                              trim_blanks(at.text), at.first_column, at.last_column,
+                              at.variable, format_citation(), error.message));
+}
+
+void ReadStatement::get(int& value, std::string_view variable) {
+  DataEdit edit = next_edit('I', "INTEGER", variable);
+  std::int64_t result = 0;
+  InputConversionError error;
+  if (!convert_i(take_field(edit, variable), reader_.blank_mode(), result, error))
+    bad_field("integer", error);
+  value = static_cast<int>(result);  // convert_i keeps to the range of INTEGER
+}
+
+void ReadStatement::get(float& value, std::string_view variable) {
+  DataEdit edit = next_edit('F', "REAL", variable);
+  InputConversionError error;
+  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error))
+    bad_field("real", error);
+}
+
+void ReadStatement::get(double& value, std::string_view variable) {
+  DataEdit edit = next_edit('F', "DOUBLE PRECISION", variable);
+  InputConversionError error;
+  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error))
+    bad_field("real", error);
+}
+
+void ReadStatement::end() {
+  if (ended_) return;
+  variable_ = {};
+  cursor_.finish(*this);
+  if (!have_card_) fetch_card();  // every READ consumes a card
+  have_card_ = false;
+  ended_ = true;
+}
+
+}  // namespace solwave::fio
