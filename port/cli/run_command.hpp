@@ -1,0 +1,26 @@
+// `solwave run`: a deck in, the printout of the 1972 job out.
+#pragma once
+
+#include <string>
+
+#include "fortran_io/dialect.hpp"
+
+namespace solwave::cli {
+
+enum class Engine { literal, core };
+
+struct RunOptions {
+  std::string deck = "-";    // a path, or "-" for standard input
+  std::string output = "-";  // a path, or "-" for standard output
+  Engine engine = Engine::core;
+  fio::Dialect dialect = fio::Dialect::gfortran;
+  fio::BlankMode blank = fio::BlankMode::null;
+  bool double_precision = false;  // core only
+  bool csv = false;               // core only
+  bool energy = false;            // core only
+};
+
+// Returns the exit status: 0, or 2 after a message on standard error.
+int run_command(const RunOptions& options);
+
+}  // namespace solwave::cli

@@ -1,0 +1,14 @@
+// The line-for-line translation of legacy/solwave.f: the reference engine.
+#pragma once
+
+#include "fortran_io/card_reader.hpp"
+#include "fortran_io/printer.hpp"
+
+namespace solwave::literal {
+
+// Runs the 1972 program on the deck until its STOP. Bad cards and the
+// program's own faults (IPRINT = 0, subscripts outside DIMENSION 510) throw
+// fio::DeckError; everything printed before is already in the printer.
+void run(fio::CardReader& cards, fio::Printer& printer);
+
+}  // namespace solwave::literal

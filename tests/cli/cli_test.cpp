@@ -1,0 +1,139 @@
+// The solwave command as a user runs it: arguments, standard streams, files,
+// exit status.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "support/engines.hpp"
+
+namespace solwave::test {
+namespace {
+
+const std::string kSource = SOLWAVE_SOURCE_DIR;
+const std::string kSolwave = SOLWAVE_BINARY;
+
+struct Outcome {
+  std::string out, err;
+  int status;
+};
+
+// Runs `solwave ARGS` through the shell; standard error goes to a file.
+Outcome solwave(const std::string& args) {
+  const std::string err_path = testing::TempDir() + "solwave-cli-stderr";
+  const std::string command = kSolwave + " " + args + " 2>" + err_path;
+  FILE* pipe = popen(command.c_str(), "r");
+  Outcome outcome;
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  outcome.err = read_file(err_path);
+  return outcome;
+}
+
+std::string deck(const std::string& name) { return kSource + "/decks/" + name + ".deck"; }
+std::string golden(const std::string& dialect, const std::string& name) {
+  return read_file(kSource + "/golden/" + dialect + "/" + name + ".out");
+}
+
+TEST(Cli, RunDeckFilePrintsThePrintout) {
+  const Outcome o = solwave("run " + deck("fig06"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, golden("gfortran", "fig06"));
+  EXPECT_EQ(o.err, "");
+}
+
+TEST(Cli, NoArgumentsRunsStandardInput) {
+  const Outcome o = solwave("< " + deck("fig01"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, golden("gfortran", "fig01"));
+}
+
+TEST(Cli, DashIsStandardInputAndRunMayBeOmitted) {
+  EXPECT_EQ(solwave("run - < " + deck("law2")).out, golden("gfortran", "law2"));
+  EXPECT_EQ(solwave(deck("law2")).out, golden("gfortran", "law2"));
+}
+
+TEST(Cli, LiteralEngineF2cDialectToFile) {
+  const std::string path = testing::TempDir() + "solwave-cli-out";
+  const Outcome o = solwave("run --engine literal --dialect f2c -o " + path + " " + deck("fig09"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(read_file(path), golden("f2c", "fig09"));
+}
+
+TEST(Cli, VersionAndHelp) {
+  const Outcome v = solwave("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out, std::string("solwave ") + SOLWAVE_VERSION + "\n");
+  const Outcome h = solwave("run --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--dialect"), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("--blank"), std::string::npos);
+  EXPECT_NE(solwave("--help").out.find("run"), std::string::npos);
+}
+
+TEST(Cli, BadOptionValueIsStatus2) {
+  const Outcome o = solwave("run --dialect ibm " + deck("fig01"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_NE(o.err.find("--dialect"), std::string::npos) << o.err;
+}
+
+TEST(Cli, CoreOnlyOptionsRefuseTheLiteralEngine) {
+  const Outcome o = solwave("run --engine literal --precision double " + deck("fig01"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("--engine core"), std::string::npos) << o.err;
+}
+
+TEST(Cli, MissingDeckIsReported) {
+  const Outcome o = solwave("run no-such.deck");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err.rfind("solwave: no-such.deck:", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find("error: cannot open"), std::string::npos) << o.err;
+}
+
+TEST(Cli, BadCardKeepsEarlierPrintoutAndSaysWhere) {
+  // The first run of fig04 completes; the second run's DT card is spoilt.
+  std::string text = read_file(deck("fig04"));
+  const std::string good_dt = "      .001        0.    1  350   50";
+  const auto at = text.find(good_dt);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good_dt.size(), "      .0x1        0.    1  350   50");
+  const std::string path = testing::TempDir() + "solwave-cli-bad.deck";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  for (const char* engine : {"literal", "core"}) {
+    const Outcome o = solwave(std::string("run --engine ") + engine + " " + path);
+    EXPECT_EQ(o.status, 2) << engine;
+    EXPECT_EQ(o.err.rfind("solwave: " + path + ":7:", 0), 0u) << engine << ": " << o.err;
+    EXPECT_NE(o.err.find("DT"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("1002"), std::string::npos) << o.err;
+    // Everything of the first run is there, exactly as the reference printed it.
+    const std::string reference = golden("gfortran", "fig04");
+    // The runs are chained through ITEPS = 0, so no page eject between them.
+    const std::string first_run =
+        reference.substr(0, reference.find("     N= ", reference.find("     N= ") + 1));
+    EXPECT_EQ(o.out, first_run) << engine;
+  }
+}
+
+TEST(Cli, FullDiskIsReported) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP();
+  const Outcome o = solwave("run -o /dev/full " + deck("fig01"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err.rfind("solwave: /dev/full: error:", 0), 0u) << o.err;
+}
+
+}  // namespace
+}  // namespace solwave::test

@@ -1,0 +1,31 @@
+// Running a deck through solwave's engines in-process, and through the
+// reference builds of legacy/solwave.f as external programs.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "fortran_io/dialect.hpp"
+
+namespace solwave::test {
+
+enum class Engine { literal, core };
+
+struct RunResult {
+  std::string printout;  // standard output
+  std::string error;     // the DeckError message, or empty
+  int status = 0;        // 0, or 2 after a DeckError
+};
+
+RunResult run_engine(Engine engine, std::string_view deck,
+                     fio::Dialect dialect = fio::Dialect::gfortran,
+                     fio::BlankMode blank = fio::BlankMode::null);
+
+// Runs PROGRAM < DECK and returns its standard output and exit status.
+RunResult run_program(const std::string& program, std::string_view deck);
+
+std::string read_file(const std::string& path);
+
+const char* engine_name(Engine engine);
+
+}  // namespace solwave::test
