@@ -1,5 +1,7 @@
 #include "cli/run_command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -8,9 +10,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "cli/choice.hpp"
+#include "cli/commands.hpp"
 #include "fortran_io/card_reader.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/printer.hpp"
@@ -85,6 +90,39 @@ int run_command(const RunOptions& options) {
     return fail(out_name, error.what());
   }
   return 0;
+}
+
+void add_run_command(CLI::App& app, int& status) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "run a card deck and write its printout");
+  run->add_option("DECK", options->deck, "card deck to run; - or absent: standard input");
+  run->add_option("-o,--output", options->output, "write the printout to FILE")
+      ->option_text("FILE");
+  add_choice<Engine>(*run, "--engine", options->engine,
+                     {{"core", Engine::core}, {"literal", Engine::literal}},
+                     "core: the modern core (default); literal: the line-for-line translation");
+  add_choice<fio::Dialect>(*run, "--dialect", options->dialect,
+                           {{"gfortran", fio::Dialect::gfortran}, {"f2c", fio::Dialect::f2c}},
+                           "whose runtime the printout imitates (default gfortran)");
+  add_choice<fio::BlankMode>(*run, "--blank", options->blank,
+                             {{"null", fio::BlankMode::null}, {"zero", fio::BlankMode::zero}},
+                             "blanks in numeric fields: ignored (null, gfortran's default) or "
+                             "zeros (zero, FORTRAN 66)");
+  add_choice<bool>(*run, "--precision", options->double_precision,
+                   {{"single", false}, {"double", true}},
+                   "core engine: REAL (single, default) or DOUBLE PRECISION");
+  add_choice<bool>(*run, "--format", options->csv, {{"printout", false}, {"csv", true}},
+                   "core engine: the printout (default) or a CSV table "
+                   "run,timestep,t,particle,x,y,v");
+  run->add_flag("--energy", options->energy, "core engine: an energy line per printed timestep");
+  run->callback([options, &status] {
+    if (options->engine == Engine::literal &&
+        (options->double_precision || options->csv || options->energy)) {
+      status = fail("solwave run", "--precision, --format and --energy need --engine core");
+      return;
+    }
+    status = run_command(*options);
+  });
 }
 
 }  // namespace solwave::cli

@@ -1,0 +1,11 @@
+// The subcommands of solwave. Each adds itself to the application; when it
+// is chosen, its callback runs it and sets the exit status.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace solwave::cli {
+
+void add_run_command(CLI::App& app, int& status);
+
+}  // namespace solwave::cli

@@ -1,0 +1,30 @@
+#include "core/csv_table.hpp"
+
+#include <fmt/format.h>
+
+#include <cstddef>
+#include <iterator>
+
+namespace solwave::core {
+
+template <class Real>
+CsvTable<Real>::CsvTable(fio::Printer& printer) : printer_(printer) {
+  printer_.write_record("run,timestep,t,particle,x,y,v");
+}
+
+template <class Real>
+void CsvTable<Real>::observe(const Run<Real>& run, const StringState<Real>& state) {
+  const Real time = static_cast<Real>(state.timestep) * run.timestep;  // t_k = k*dt
+  for (std::size_t i = 0; i < state.particles(); ++i) {
+    row_.clear();
+    fmt::format_to(std::back_inserter(row_), "{},{},{},{},{},{},{}", run.number,
+                   state.timestep, time, i, abscissa(run, i), state.position[i],
+                   state.velocity[i]);
+    printer_.write_record(row_);
+  }
+}
+
+template class CsvTable<float>;
+template class CsvTable<double>;
+
+}  // namespace solwave::core

@@ -1,0 +1,84 @@
+#include "core/deck_cards.hpp"
+
+#include <string>
+
+namespace solwave::core {
+
+template <class Real>
+DeckCards<Real>::DeckCards(fio::CardReader& cards)
+    : cards_(cards),
+      integers_("(16I5)"),
+      timestep_("(2F10.5,3I5)"),
+      constants_("(8F10.5)"),
+      velocities_("(16F5.0)") {}
+
+template <class Real>
+ConstantsCard<Real> DeckCards<Real>::read_constants() {
+  ConstantsCard<Real> card{};
+  fio::ReadStatement read(cards_, constants_, "1003");
+  read.get(card.mass, "MASS");
+  read.get(card.gravity, "G");
+  read.get(card.viscosity, "ALPHA");
+  read.get(card.segment, "DX");
+  read.get(card.reference_tension, "T0");
+  read.end();
+  return card;
+}
+
+template <class Real>
+StringCard DeckCards<Real>::read_string() {
+  StringCard card{};
+  fio::ReadStatement read(cards_, integers_, "1001");
+  read.get(card.particles, "N");
+  card.particles_field = read.last_field();
+  read.get(card.tension_formula, "ITEN");
+  card.tension_formula_field = read.last_field();
+  read.get(card.last_string, "IEND");
+  read.end();
+  return card;
+}
+
+template <class Real>
+TimestepCard<Real> DeckCards<Real>::read_timestep() {
+  TimestepCard<Real> card{};
+  int timesteps = 0, print_interval = 0;
+  fio::ReadStatement read(cards_, timestep_, "1002");
+  read.get(card.timestep, "DT");
+  read.get(card.eps, "EPS");
+  read.get(card.last_timestep, "ITEPS");
+  read.get(timesteps, "KMAX");
+  read.get(print_interval, "IPRINT");
+  card.print_interval_field = read.last_field();
+  read.end();
+  card.timesteps = timesteps;
+  card.print_interval = print_interval;
+  return card;
+}
+
+template <class Real>
+VelocityCard DeckCards<Real>::read_velocity_ranges() {
+  VelocityCard card{};
+  fio::ReadStatement read(cards_, integers_, "1001");
+  read.get(card.last_velocities, "IV");
+  read.get(card.first_last, "JV");
+  card.first_last_field = read.last_field();
+  read.get(card.second_first, "JV2");
+  card.second_first_field = read.last_field();
+  read.end();
+  return card;
+}
+
+template <class Real>
+void DeckCards<Real>::read_velocities(std::vector<Real>& velocity, int first, int last) {
+  if (last >= 0 && velocity.size() <= static_cast<std::size_t>(last))
+    velocity.resize(static_cast<std::size_t>(last) + 1, Real(0));
+  fio::ReadStatement read(cards_, velocities_, "1004");
+  for (int i = first; i <= last; ++i)
+    read.get(velocity[static_cast<std::size_t>(i)], "V(" + std::to_string(i) + ",2)");
+  read.end();
+}
+
+template class DeckCards<float>;
+template class DeckCards<double>;
+
+}  // namespace solwave::core

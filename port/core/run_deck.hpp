@@ -1,0 +1,32 @@
+// The deck front end of the modern core: reads a deck's cards with exactly
+// the 1972 program's semantics and runs each run it describes, reporting to
+// the observers the command asked for.
+#pragma once
+
+#include <ostream>
+
+#include "fortran_io/card_reader.hpp"
+#include "fortran_io/printer.hpp"
+
+namespace solwave::core {
+
+enum class Precision { single, double_precision };
+enum class TableFormat { printout, csv };
+
+struct DeckOptions {
+  Precision precision = Precision::single;
+  TableFormat format = TableFormat::printout;
+  bool energy = false;    // an energy line per printed timestep
+  bool progress = false;  // progress on the warnings stream for long runs
+};
+
+// Runs every run of the deck, in order, until the program's STOP. Bad cards
+// throw fio::DeckError after everything before them has been printed; so do
+// IPRINT = 0 (after the run's TIMESTEP 0, where the program dies in MOD)
+// and JV2 < 1 (V(0,2) does not exist). Warnings (ITEN out of range, N or JV
+// beyond DIMENSION 510), and progress when options.progress, go to warnings
+// as lines "solwave: DECK:CARD:COLUMN: warning: MESSAGE".
+void run_deck(fio::CardReader& cards, fio::Printer& printer,
+              const DeckOptions& options, std::ostream& warnings);
+
+}  // namespace solwave::core

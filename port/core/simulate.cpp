@@ -1,0 +1,45 @@
+#include "core/simulate.hpp"
+
+#include "core/stepper.hpp"
+#include "core/string_model.hpp"
+
+namespace solwave::core {
+
+namespace {
+
+template <class Real>
+void notify(const std::vector<Observer<Real>*>& observers, const Run<Real>& run,
+            const StringState<Real>& state) {
+  for (Observer<Real>* observer : observers) observer->observe(run, state);
+}
+
+}  // namespace
+
+template <class Real>
+StringState<Real> simulate(const Run<Real>& run, const std::vector<Observer<Real>*>& observers,
+                           ProgressMeter* progress) {
+  StringState<Real> state = initial_state(run);
+  for (Observer<Real>* observer : observers) observer->begin_run(run);
+  notify(observers, run, state);  // TIMESTEP 0
+  if (run.print_interval == 0) throw PrintIntervalZero();
+
+  if (progress) progress->begin_run(run.number, run.timesteps, state.particles());
+  with_tension(run, [&](auto tension) {
+    StringModel<Real, decltype(tension)> model(run.string, tension);
+    ExplicitStepper<Real> stepper(run.timestep);
+    do {  // statements 39 to 180
+      stepper.do_step(model, state);
+      if (state.timestep % run.print_interval == 0) notify(observers, run, state);
+      if (progress) progress->timestep(state.timestep);
+    } while (state.timestep < run.timesteps);
+  });
+  if (progress) progress->end_run();
+  return state;
+}
+
+template StringState<float> simulate(const Run<float>&, const std::vector<Observer<float>*>&,
+                                     ProgressMeter*);
+template StringState<double> simulate(const Run<double>&, const std::vector<Observer<double>*>&,
+                                      ProgressMeter*);
+
+}  // namespace solwave::core
