@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,9 +24,11 @@ struct Outcome {
   int status;
 };
 
-// Runs `solwave ARGS` through the shell; standard error goes to a file.
+// Runs `solwave ARGS` through the shell; standard error goes to a file of
+// its own (ctest runs these tests in parallel processes).
 Outcome solwave(const std::string& args) {
-  const std::string err_path = testing::TempDir() + "solwave-cli-stderr";
+  std::string err_path = testing::TempDir() + "solwave-cli-stderr-XXXXXX";
+  close(mkstemp(err_path.data()));
   const std::string command = kSolwave + " " + args + " 2>" + err_path;
   FILE* pipe = popen(command.c_str(), "r");
   Outcome outcome;
@@ -35,6 +38,7 @@ Outcome solwave(const std::string& args) {
   const int status = pclose(pipe);
   outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   outcome.err = read_file(err_path);
+  unlink(err_path.c_str());
   return outcome;
 }
 
@@ -62,7 +66,7 @@ TEST(Cli, DashIsStandardInputAndRunMayBeOmitted) {
 }
 
 TEST(Cli, LiteralEngineF2cDialectToFile) {
-  const std::string path = testing::TempDir() + "solwave-cli-out";
+  const std::string path = testing::TempDir() + "solwave-cli-f2c.out";
   const Outcome o = solwave("run --engine literal --dialect f2c -o " + path + " " + deck("fig09"));
   EXPECT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.out, "");
