@@ -1,0 +1,55 @@
+// Reading a printout back: the page ejects, run headers (FORMATs 2001 and
+// 2004) and TIMESTEP tables (2002, 2003) of either dialect, as data. Used by
+// `solwave diff` to compare printouts as tables and by `solwave plot` and
+// `solwave analyze` to draw and measure a printout that came from elsewhere.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace solwave::printout {
+
+// One printed field of 2003 (F10.5), 2004 (F5.0) or the header.
+struct Value {
+  enum Kind { number, overflow, nan, infinity } kind = number;  // overflow: all asterisks
+  double value = 0;   // the number; NaN for overflow and nan; +-inf for infinity
+  std::string text;   // the field as printed, blanks included
+};
+
+struct Table {
+  int timestep = 0;        // K of " TIMESTEP=     K"
+  int line = 0;            // 1-based line of the TIMESTEP record
+  std::vector<Value> y;    // Y(1..N), ten a line
+};
+
+struct Run {
+  int line = 0;            // 1-based line of the run's "N=" record
+  bool new_page = false;   // a "1" (PRINT 2000) came before it
+  Value n, tension_formula, mass, t0, alpha, g, eps, dt, dx;  // FORMAT 2001's items
+  // The items of both PRINT 2004 statements, in order. Where the first list
+  // ends cannot always be told from the printout (a list of 6 items fills its
+  // record exactly), so they are kept as one list.
+  std::vector<Value> velocities;
+  std::vector<Table> tables;
+};
+
+struct Printout {
+  std::vector<Run> runs;
+};
+
+// A line that is not part of a printout: "NAME:LINE: error: ...".
+class PrintoutError : public std::runtime_error {
+ public:
+  PrintoutError(const std::string& name, int line, const std::string& message);
+  int line() const { return line_; }
+
+ private:
+  int line_;
+};
+
+// Parses a whole printout, gfortran or f2c dialect.
+Printout read_printout(std::string_view text, const std::string& name);
+
+}  // namespace solwave::printout

@@ -1,0 +1,136 @@
+// A punch spec file, YAML (JSON being YAML's flow style, a JSON file reads
+// too). yaml-cpp keeps every scalar as its text, so "dt: .001" is punched as
+// the decimal .001, never through a double:
+//
+//   mass: .01          # READ 1003; these five default to section 3's
+//   dx: .02
+//   n: 101             # run values here are the first run's defaults
+//   runs:
+//     - eps: .02       # the first run
+//       kmax: 350
+//       iprint: 50
+//       left: [40, 40, 40, 40, 40]
+//     - eps: 0         # a run names what changes; chain: timestep inferred
+//       chain: timestep
+#include <yaml-cpp/yaml.h>
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "tools/deck_punch.hpp"
+
+namespace solwave::tools {
+
+namespace {
+
+std::string at(const std::string& name, const YAML::Mark& mark) {
+  return mark.line >= 0 ? fmt::format("{}:{}", name, mark.line + 1) : name;
+}
+
+class SpecReader {
+ public:
+  explicit SpecReader(const std::string& name) : name_(name) {}
+
+  DeckSpec read(const YAML::Node& root) {
+    DeckSpec spec;
+    spec.where = at(name_, root.Mark());
+    if (!root.IsMap()) fail(root, "a punch spec is a map of names to values (YAML or JSON)");
+    RunSpec defaults;
+    defaults.where = spec.where;
+    bool has_run_values = false;
+    for (const auto& entry : root) {
+      const std::string key = entry.first.as<std::string>();
+      const YAML::Node& value = entry.second;
+      if (key == "mass") spec.mass = scalar(value, key);
+      else if (key == "g") spec.g = scalar(value, key);
+      else if (key == "alpha") spec.alpha = scalar(value, key);
+      else if (key == "dx") spec.dx = scalar(value, key);
+      else if (key == "t0") spec.t0 = scalar(value, key);
+      else if (key == "runs") continue;
+      else if (run_value(defaults, key, value, entry.first)) has_run_values = true;
+    }
+    if (const YAML::Node runs = root["runs"]) {
+      if (!runs.IsSequence() || runs.size() == 0)
+        fail(runs, "runs is a list of runs, each a map of values");
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const YAML::Node run_node = runs[i];
+        if (!run_node.IsMap()) fail(run_node, "each run is a map of values");
+        RunSpec run = i == 0 ? defaults : RunSpec{};
+        run.where = at(name_, run_node.Mark());
+        for (const auto& entry : run_node)
+          run_value(run, entry.first.as<std::string>(), entry.second, entry.first, true);
+        spec.runs.push_back(std::move(run));
+      }
+    } else if (has_run_values) {
+      spec.runs.push_back(defaults);
+    } else {
+      fail(root, "no run: give runs, or the run's values (kmax, iprint, ...) at the top");
+    }
+    return spec;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+    throw PunchError(at(name_, node.Mark()), message);
+  }
+
+  std::string scalar(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, fmt::format("{} takes one number", key));
+    return node.Scalar();
+  }
+
+  std::vector<std::string> list(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence())
+      fail(node, fmt::format("{} takes a list of velocities, e.g. [60, 50, 40]", key));
+    std::vector<std::string> values;
+    for (const auto& item : node) values.push_back(scalar(item, key));
+    return values;
+  }
+
+  // One value of a run; false for a key that is none (at the top level,
+  // where the caller knows the other keys), an error inside a run.
+  bool run_value(RunSpec& run, const std::string& key, const YAML::Node& value,
+                 const YAML::Node& key_node, bool in_run = false) const {
+    static const std::map<std::string, std::optional<std::string> RunSpec::*> numbers{
+        {"n", &RunSpec::n},         {"iten", &RunSpec::iten}, {"dt", &RunSpec::dt},
+        {"eps", &RunSpec::eps},     {"kmax", &RunSpec::kmax}, {"iprint", &RunSpec::iprint},
+        {"jv", &RunSpec::jv},       {"jv2", &RunSpec::jv2}};
+    if (auto found = numbers.find(key); found != numbers.end()) {
+      run.*(found->second) = scalar(value, key);
+    } else if (key == "left") {
+      run.left = list(value, key);
+    } else if (key == "right") {
+      run.right = list(value, key);
+    } else if (key == "chain") {
+      const std::string chain = scalar(value, key);
+      if (chain == "velocities") run.chain = Chain::velocities;
+      else if (chain == "timestep") run.chain = Chain::timestep;
+      else if (chain == "string") run.chain = Chain::string;
+      else fail(value, fmt::format("chain is velocities, timestep or string, not \"{}\"", chain));
+    } else {
+      fail(key_node,
+           fmt::format("unknown name \"{}\": a {} names {}", key, in_run ? "run" : "spec",
+                       in_run ? "n, iten, dt, eps, kmax, iprint, left, right, jv, jv2, chain"
+                              : "mass, g, alpha, dx, t0, runs, or a run's values"));
+    }
+    return true;
+  }
+
+  const std::string& name_;
+};
+
+}  // namespace
+
+DeckSpec read_spec(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw PunchError(fmt::format("{}:{}", name, error.mark.line + 1),
+                     "not YAML or JSON: " + error.msg);
+  }
+  return SpecReader(name).read(root);
+}
+
+}  // namespace solwave::tools

@@ -1,0 +1,331 @@
+// solwave check: each diagnostic on a deck made to show it, the exit
+// status, the listing, and every deck of decks/. The values quoted are
+// worked out by the FORMAT rules (X3.9-1978 13.5.9; gfortran's BLANK='NULL'
+// and FORTRAN 66's blanks as zeros), not taken from a run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/deck_check.hpp"
+
+namespace solwave::tools {
+namespace {
+
+struct Checked {
+  CheckResult result;
+  std::string diagnostics, listing;
+};
+
+Checked check(const std::string& deck, fio::BlankMode blank = fio::BlankMode::null) {
+  std::istringstream in(deck);
+  std::ostringstream listing, diagnostics;
+  CheckOptions options;
+  options.blank = blank;
+  Checked c;
+  c.result = check_deck(in, "t.deck", options, listing, diagnostics);
+  c.diagnostics = diagnostics.str();
+  c.listing = listing.str();
+  return c;
+}
+
+const std::string kConstants = "       .01        0.        0.       .02       10.\n";
+const std::string kString = "  101    1    1\n";
+const std::string kTimestep = "      .001        0.    1   10    5\n";
+const std::string kVelocities = "    1    3  101\n  60.  50.\n\n";
+const std::string kClean = kConstants + kString + kTimestep + kVelocities;
+
+TEST(Check, ACleanDeck) {
+  const Checked c = check(kClean);
+  EXPECT_EQ(c.diagnostics, "");
+  EXPECT_EQ(c.result.status(), 0);
+  EXPECT_EQ(c.result.cards, 6);
+  EXPECT_EQ(check(kClean, fio::BlankMode::zero).result.status(), 0);
+}
+
+TEST(Check, ImpliedDecimalPoint) {
+  // F10.5 of "      1000": the digits 1000 scaled by 10^-5 are .01.
+  const Checked c = check("      1000        0.        0.       .02       10.\n" + kString +
+                          kTimestep + kVelocities);
+  EXPECT_EQ(c.diagnostics,
+            "solwave: t.deck:1:1: warning: MASS \"      1000\" in columns 1-10 has no decimal "
+            "point: F10.5 reads it as 0.01, its last 5 digits being decimals; punch the point "
+            "where it belongs\n");
+  EXPECT_EQ(c.result.status(), 1);
+  // A zero is zero either way; F5.0 has no decimals to imply.
+  EXPECT_EQ(check("       .01         0        0.       .02       10.\n" + kString + kTimestep +
+                  "    1    3  101\n   60   50\n\n")
+                .diagnostics,
+            "");
+}
+
+TEST(Check, BlankModesDisagree) {
+  // I5 "1    ": 1 with blanks ignored, 10000 with blanks as zeros; " 1 2 ": 12 and 1020.
+  const Checked c =
+      check(kConstants + kString + "      .001        0.1       10 1 2 \n" + kVelocities);
+  EXPECT_EQ(c.diagnostics,
+            "solwave: t.deck:3:21: warning: ITEPS \"1    \" in columns 21-25 reads 1 with blanks "
+            "ignored (--blank null, gfortran) but 10000 with blanks as zeros (--blank zero, a "
+            "FORTRAN 66 card reader); punch it right-justified without inner blanks\n"
+            "solwave: t.deck:3:31: warning: IPRINT \" 1 2 \" in columns 31-35 reads 12 with blanks "
+            "ignored (--blank null, gfortran) but 1020 with blanks as zeros (--blank zero, a "
+            "FORTRAN 66 card reader); punch it right-justified without inner blanks\n");
+  // Read as zeros, the same two fields, the same two values each way.
+  const Checked z =
+      check(kConstants + kString + "      .001        0.1       10 1 2 \n" + kVelocities,
+            fio::BlankMode::zero);
+  EXPECT_EQ(z.diagnostics, c.diagnostics);
+  // A short card: JV2 in columns 11-15 holds "1" and the card ends; padded
+  // to 80 columns for blanks as zeros it is "1    ", 10000.
+  const Checked s = check(kConstants + kString + kTimestep + "    1    3    1\n  60.  50.\n" +
+                          std::string(7, '\n'));  // V(1..100): 7 cards
+  EXPECT_EQ(s.diagnostics, "");
+  const Checked t = check(kConstants + kString + kTimestep + "    1    31\n  60.  50.\n\n");
+  EXPECT_NE(t.diagnostics.find("t.deck:4:11: warning: JV2 \"1\" in columns 11-15 reads 1 with "
+                               "blanks ignored (--blank null, gfortran) but 10000"),
+            std::string::npos)
+      << t.diagnostics;
+}
+
+TEST(Check, CommaEndsAField) {
+  const Checked c = check(kConstants + "101,1,1\n" + kTimestep + kVelocities);
+  EXPECT_EQ(c.diagnostics,
+            "solwave: t.deck:2:4: warning: a comma in column 4 ends N (columns 1-5) early, as "
+            "gfortran reads a file; FORTRAN 66 has no such rule: punch the whole field\n"
+            "solwave: t.deck:2:6: warning: a comma in column 6 ends ITEN (columns 5-9) early, as "
+            "gfortran reads a file; FORTRAN 66 has no such rule: punch the whole field\n"
+            // IEND starts after the comma, in column 7, and the card ends after its "1".
+            "solwave: t.deck:2:7: warning: IEND \"1\" in columns 7-11 reads 1 with blanks ignored "
+            "(--blank null, gfortran) but 10000 with blanks as zeros (--blank zero, a FORTRAN 66 "
+            "card reader); punch it right-justified without inner blanks\n");
+}
+
+TEST(Check, TabsNonAsciiAndColumnsPast80) {
+  const Checked c = check(kConstants + kString + kTimestep + "    1    3  101\n" +
+                          "  60.  50. \xc3\xa9" + std::string(67, ' ') + "X\n\t\n");
+  EXPECT_EQ(c.diagnostics,
+            "solwave: t.deck:5:12: warning: byte 0xc3 in column 12 is not ASCII: a card punch "
+            "has no such character, and a UTF-8 character takes more than one column\n"
+            "solwave: t.deck:5:81: warning: the card goes on past column 80 (to column 81): a "
+            "card has 80 columns and no FORMAT reads beyond them\n"
+            "solwave: t.deck:6:1: warning: a tab in column 1: it is one column, not blanks to a "
+            "tab stop, and no number; punch blanks\n");
+  EXPECT_EQ(c.result.status(), 1);
+}
+
+TEST(Check, CardsAfterTheStop) {
+  const Checked one = check(kClean + "  101    1    1\n");
+  EXPECT_EQ(one.diagnostics,
+            "solwave: t.deck:7:1: warning: card 7 is never read: the program stops (STOP) after "
+            "card 6\n");
+  const Checked three = check(kClean + "\n\n\n");
+  EXPECT_EQ(three.diagnostics,
+            "solwave: t.deck:7:1: warning: cards 7-9 are never read: the program stops (STOP) "
+            "after card 6\n");
+  EXPECT_EQ(three.result.cards, 9);
+}
+
+TEST(Check, ValuesTheProgramCannotTake) {
+  // N > 510 and JV > 510: warnings (the core runs them).
+  const Checked big = check(kConstants + "  600    1    1\n" + kTimestep + "    1  520  101\n" +
+                            std::string(34, '\n'));  // V(2..520): 519 values, 33 cards; 1 empty
+  EXPECT_EQ(big.diagnostics,
+            "solwave: t.deck:2:1: warning: N = 600 is more than the 1972 program's DIMENSION 510 "
+            "could hold; running it anyway\n"
+            "solwave: t.deck:4:6: warning: JV = 520: READ 1004,(V(I,2),I=2,JV) overruns the 1972 "
+            "program's V(510,2); running it anyway\n");
+  EXPECT_EQ(big.result.status(), 1);
+  // ITEN 3, KMAX 0, IPRINT -4.
+  const Checked odd =
+      check(kConstants + "  101    3    1\n      .001        0.    1    0   -4\n" + kVelocities);
+  EXPECT_EQ(odd.diagnostics,
+            "solwave: t.deck:2:6: warning: ITEN = 3 is neither 1 nor 2: GO TO (99,110),ITEN "
+            "falls through to tension formula 1\n"
+            "solwave: t.deck:3:26: warning: KMAX = 0 is less than 1: IF(K.LT.KMAX) comes after "
+            "the step, so the run still takes one step\n"
+            "solwave: t.deck:3:31: warning: IPRINT = -4 is negative: MOD(K,IPRINT) is 0 every 4 "
+            "steps, as for IPRINT = 4\n");
+  // DX = 0 and MASS = 0 divide by zero.
+  const Checked zero = check("        0.        0.        0.        0.       10.\n" + kString +
+                             kTimestep + kVelocities);
+  EXPECT_EQ(zero.diagnostics,
+            "solwave: t.deck:1:31: warning: DX = 0: the program divides by DX (RDX=R(I)/DX, "
+            "DYDX=.../DX), so every position after timestep 0 is NaN\n"
+            "solwave: t.deck:1:1: warning: MASS = 0: the program divides the acceleration by "
+            "MASS, so every position after timestep 0 is NaN or infinite\n");
+}
+
+TEST(Check, CourantNumber) {
+  // c = sqrt(T0*DX/MASS) = sqrt(10*.02/.01) = sqrt(20) = 4.472; c*DT/DX is
+  // .2236 at DT = .001 (section 3), 1.006 at DT = .0045, .9839 at .0044.
+  EXPECT_EQ(check(kConstants + kString + "     .0044        0.    1   10    5\n" + kVelocities)
+                .diagnostics,
+            "");
+  EXPECT_EQ(check(kConstants + kString + "     .0045        0.    1   10    5\n" + kVelocities)
+                .diagnostics,
+            "solwave: t.deck:3:1: warning: the Courant number c*DT/DX is 1.006, not below 1, "
+            "with c = sqrt(T0*DX/MASS) = 4.472 for the linear law: the scheme is unstable and "
+            "the positions grow to asterisks and NaN\n");
+}
+
+TEST(Check, ErrorsEndTheCheck) {
+  // JV2 = 0: V(0,2) does not exist; solwave run stops there too.
+  const Checked jv2 = check(kConstants + kString + kTimestep + "    1    3    0\n  60.  50.\n");
+  EXPECT_EQ(jv2.diagnostics,
+            "solwave: t.deck:4:11: error: JV2 = 0: READ 1004,(V(I,2),I=JV2,100) would store "
+            "V(0,2), outside the velocity array, whose first index is 1\n");
+  EXPECT_EQ(jv2.result.status(), 2);
+  // IPRINT = 0: MOD(K,0) after the velocities are read.
+  const Checked iprint =
+      check(kConstants + kString + "      .001        0.    1   10    0\n" + kVelocities);
+  EXPECT_EQ(iprint.diagnostics,
+            "solwave: t.deck:3:31: error: IPRINT = 0: MOD(K,IPRINT) divides by zero after "
+            "timestep 1, where the 1972 program dies; IPRINT must not be 0\n");
+  EXPECT_EQ(iprint.result.status(), 2);
+  // A letter in an I field; the end of the deck.
+  const Checked letter = check(kConstants + "  1O1    1    1\n");
+  EXPECT_EQ(letter.result.status(), 2);
+  EXPECT_NE(letter.diagnostics.find("solwave: t.deck:2:4: error: bad integer \"1O1\" in columns "
+                                    "1-5 read as N by FORMAT 1001 (16I5)"),
+            std::string::npos)
+      << letter.diagnostics;
+  const Checked end = check(kConstants + kString);
+  EXPECT_EQ(end.diagnostics,
+            "solwave: t.deck:3:1: error: end of deck: READ 1002 needs a card for DT; FORMAT 1002 "
+            "is (2F10.5,3I5)\n");
+  EXPECT_EQ(end.result.status(), 2);
+  // Warnings before the error are kept; the status is the error's.
+  const Checked both = check("      1000        0.        0.       .02       10.\n" + kString);
+  EXPECT_EQ(both.result.warnings, 1);
+  EXPECT_EQ(both.result.errors, 1);
+  EXPECT_EQ(both.result.status(), 2);
+}
+
+TEST(Check, Listing) {
+  const Checked c = check("      1000        0.        0.       .02       10.\n" + kString +
+                          kTimestep + kVelocities);
+  const std::string ruler =
+      "      ----+----1----+----2----+----3----+----4----+----5----+----6----+----7----+----8\n";
+  EXPECT_EQ(
+      c.listing,
+      "t.deck: 6 cards, blanks in numeric fields ignored (--blank null)\n"
+      "\n"
+      "READ 1003,MASS,G,ALPHA,DX,T0   FORMAT (8F10.5)\n" +
+          ruler +
+          "    1       1000        0.        0.       .02       10.\n"
+          "      MASS      F10.5  columns  1-10  \"      1000\"  0.01\n"
+          "      G         F10.5  columns 11-20  \"        0.\"  0\n"
+          "      ALPHA     F10.5  columns 21-30  \"        0.\"  0\n"
+          "      DX        F10.5  columns 31-40  \"       .02\"  0.02\n"
+          "      T0        F10.5  columns 41-50  \"       10.\"  10\n"
+          "      warning: column 1: MASS \"      1000\" in columns 1-10 has no decimal point: "
+          "F10.5 reads it as 0.01, its last 5 digits being decimals; punch the point where "
+          "it belongs\n"
+          "\n"
+          "READ 1001,N,ITEN,IEND   FORMAT (16I5)\n" +
+          ruler +
+          "    2   101    1    1\n"
+          "      N         I5     columns  1-5   \"  101\"  101\n"
+          "      ITEN      I5     columns  6-10  \"    1\"  1\n"
+          "      IEND      I5     columns 11-15  \"    1\"  1\n"
+          "\n"
+          "READ 1002,DT,EPS,ITEPS,KMAX,IPRINT   FORMAT (2F10.5,3I5)\n" +
+          ruler +
+          "    3       .001        0.    1   10    5\n"
+          "      DT        F10.5  columns  1-10  \"      .001\"  0.001\n"
+          "      EPS       F10.5  columns 11-20  \"        0.\"  0\n"
+          "      ITEPS     I5     columns 21-25  \"    1\"  1\n"
+          "      KMAX      I5     columns 26-30  \"   10\"  10\n"
+          "      IPRINT    I5     columns 31-35  \"    5\"  5\n"
+          "\n"
+          "READ 1001,IV,JV,JV2   FORMAT (16I5)\n" +
+          ruler +
+          "    4     1    3  101\n"
+          "      IV        I5     columns  1-5   \"    1\"  1\n"
+          "      JV        I5     columns  6-10  \"    3\"  3\n"
+          "      JV2       I5     columns 11-15  \"  101\"  101\n"
+          "\n"
+          "READ 1004,(V(I,2),I=2,JV) with JV = 3   FORMAT (16F5.0)\n" +
+          ruler +
+          "    5   60.  50.\n"
+          "      V(2,2)    F5.0   columns  1-5   \"  60.\"  60\n"
+          "      V(3,2)    F5.0   columns  6-10  \"  50.\"  50\n"
+          "\n"
+          "READ 1004,(V(I,2),I=JV2,100) with JV2 = 101   FORMAT (16F5.0)\n" +
+          ruler +
+          "    6 \n"
+          "      (no item: a READ with an empty list still takes a card)\n"
+          "\n"
+          "0 errors, 1 warning\n");
+}
+
+TEST(Check, EveryDeckOfDecks) {
+  // What each deck of decks/ is made to show (decks/README.md), and nothing else.
+  const std::string source = SOLWAVE_SOURCE_DIR;
+  int decks = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source + "/decks")) {
+    if (entry.path().extension() != ".deck") continue;
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const Checked c = check(text.str());
+    ++decks;
+    EXPECT_EQ(c.result.errors, 0) << c.diagnostics;
+    int expected = 0;
+    if (name == "implied-decimals") expected = 5;  // MASS, DX, T0, DT, EPS (zeros read as zeros)
+    if (name == "commas") expected = 20;           // 17 commas; 3 fields cut by the card's end
+    if (name == "iten-fallthrough") expected = 2;  // ITEN = 0 and 3
+    if (name == "kmax-iprint") expected = 2;       // KMAX = 0, IPRINT = -4
+    if (name == "unstable") expected = 1;          // the Courant number
+    if (name == "edges") expected = 3;             // N = 1, 0, -2
+    EXPECT_EQ(c.result.warnings, expected) << c.diagnostics;
+  }
+  EXPECT_EQ(decks, 20);
+}
+
+// Damaged decks: check reports, it never throws or crashes.
+TEST(Check, DamagedDecks) {
+  std::ifstream in(std::string(SOLWAVE_SOURCE_DIR) + "/decks/edges.deck", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string original = text.str();
+  std::mt19937 random(1972);
+  const std::string alphabet = " 0123456789.,-+eE\t\n\r\x80O";
+  int statuses[3] = {0, 0, 0};
+  for (int i = 0; i < 1000; ++i) {
+    std::string deck = original;
+    const std::size_t at = random() % deck.size();
+    switch (i % 4) {
+      case 0:
+        deck.resize(at);
+        break;
+      case 1:
+        deck[at] = alphabet[random() % alphabet.size()];
+        break;
+      case 2:
+        deck.insert(at, 1, alphabet[random() % alphabet.size()]);
+        break;
+      default:
+        deck.erase(at, 1 + random() % 20);
+        break;
+    }
+    for (fio::BlankMode blank : {fio::BlankMode::null, fio::BlankMode::zero}) {
+      const Checked c = check(deck, blank);
+      ASSERT_GE(c.result.status(), 0);
+      ASSERT_LE(c.result.status(), 2);
+      ++statuses[c.result.status()];
+      EXPECT_EQ(c.result.errors + c.result.warnings == 0, c.diagnostics.empty());
+    }
+  }
+  EXPECT_GT(statuses[1], 50);
+  EXPECT_GT(statuses[2], 50);
+}
+
+}  // namespace
+}  // namespace solwave::tools

@@ -1,0 +1,300 @@
+// The tools as a user runs them: solwave check, punch, diff, run
+// --carriage and card-image decks; their streams, files and exit status.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const std::string kSource = SOLWAVE_SOURCE_DIR;
+const std::string kSolwave = SOLWAVE_BINARY;
+
+struct Outcome {
+  std::string out, err;
+  int status;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string temp_path(const std::string& stem) {
+  std::string path = testing::TempDir() + "solwave-tools-" + stem + "-XXXXXX";
+  close(mkstemp(path.data()));
+  return path;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// Runs `solwave ARGS` through the shell, standard error to a file of its own.
+Outcome solwave(const std::string& args) {
+  const std::string err_path = temp_path("stderr");
+  FILE* pipe = popen((kSolwave + " " + args + " 2>" + err_path).c_str(), "r");
+  Outcome outcome;
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  outcome.err = read_file(err_path);
+  unlink(err_path.c_str());
+  return outcome;
+}
+
+std::string deck(const std::string& name) { return kSource + "/decks/" + name + ".deck"; }
+std::string golden(const std::string& dialect, const std::string& name) {
+  return kSource + "/golden/" + dialect + "/" + name + ".out";
+}
+
+// --- check -----------------------------------------------------------------
+
+TEST(CheckCommand, CleanDeck) {
+  const Outcome o = solwave("check " + deck("fig06"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.err, "");
+  EXPECT_EQ(o.out.substr(0, o.out.find('\n')),
+            deck("fig06") + ": 6 cards, blanks in numeric fields ignored (--blank null)");
+  EXPECT_NE(o.out.find("      N         I5     columns  1-5   \"  101\"  101\n"),
+            std::string::npos);
+  EXPECT_EQ(o.out.substr(o.out.size() - 21), "0 errors, 0 warnings\n");
+}
+
+TEST(CheckCommand, WarningsQuietAndStandardInput) {
+  const Outcome o = solwave("check --quiet - < " + deck("implied-decimals"));
+  EXPECT_EQ(o.status, 1);
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err.substr(0, o.err.find('\n')),
+            "solwave: <stdin>:1:1: warning: MASS \"      1000\" in columns 1-10 has no decimal "
+            "point: F10.5 reads it as 0.01, its last 5 digits being decimals; punch the point "
+            "where it belongs");
+}
+
+TEST(CheckCommand, BlankZeroAndErrors) {
+  // Under --blank zero the comma deck's IEND "1" (columns 7-11, the card
+  // ending after it, padded to 80 columns) reads 10000, and check warns.
+  const Outcome z = solwave("check -q --blank zero " + deck("commas"));
+  EXPECT_EQ(z.status, 1);
+  EXPECT_NE(z.err.find("commas.deck:2:7: warning: IEND \"1    \" in columns 7-11 reads 1 with "
+                       "blanks ignored (--blank null, gfortran) but 10000 with blanks as zeros"),
+            std::string::npos)
+      << z.err;
+  const std::string path = temp_path("bad.deck");
+  write_file(path,
+             "       .01        0.        0.       .02       10.\n  101    1    1\n"
+             "      .001        0.    1   10    0\n    1    1  101\n\n\n");
+  const Outcome e = solwave("check -q " + path);
+  EXPECT_EQ(e.status, 2);
+  EXPECT_EQ(e.err, "solwave: " + path +
+                       ":3:31: error: IPRINT = 0: MOD(K,IPRINT) divides by zero after timestep "
+                       "1, where the 1972 program dies; IPRINT must not be 0\n");
+  // run agrees: it stops there with the same message.
+  const Outcome r = solwave("run " + path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(e.err), std::string::npos) << r.err;
+  unlink(path.c_str());
+  const Outcome missing = solwave("check /nonexistent/x.deck");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err,
+            "solwave: /nonexistent/x.deck:0:0: error: cannot open the deck: No such file or "
+            "directory\n");
+}
+
+// --- punch -----------------------------------------------------------------
+
+TEST(PunchCommand, FromValues) {
+  const Outcome o = solwave(
+      "punch --n 101 --eps .02 --dt .001 --kmax 300 --iprint 5 --left 60,50,40,30,20,10 "
+      "--right 10,20,30,40,50,60");
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.err, "");
+  EXPECT_EQ(o.out,
+            "       .01        0.        0.       .02       10.\n"
+            "  101    1    1\n"
+            "      .001       .02    1  300    5\n"
+            "    1    7   95\n"
+            "  60.  50.  40.  30.  20.  10.\n"
+            "  10.  20.  30.  40.  50.  60.\n");
+}
+
+TEST(PunchCommand, ToAFileThatChecksAndRuns) {
+  const std::string path = temp_path("fig02.deck");
+  // Figure 2: v1..v5 = 40, eps = 0, dt = .001, KMAX 400, IPRINT 5.
+  const Outcome o = solwave("punch --kmax 400 --iprint 5 --left 40,40,40,40,40 -o " + path);
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(read_file(path), read_file(deck("fig02")));
+  EXPECT_EQ(solwave("check -q " + path).status, 0);
+  EXPECT_EQ(solwave("run " + path).out, read_file(golden("gfortran", "fig02")));
+  unlink(path.c_str());
+}
+
+TEST(PunchCommand, Refused) {
+  const Outcome n = solwave("punch --n 123456 --kmax 1 --iprint 1");
+  EXPECT_EQ(n.status, 2);
+  EXPECT_EQ(n.out, "");
+  EXPECT_EQ(n.err,
+            "solwave: punch: error: N = 123456 does not fit in I5 (5 columns), which holds "
+            "-9999 to 99999\n");
+  const Outcome v = solwave("punch --kmax 1 --iprint 1 --left 1234.5");
+  EXPECT_EQ(v.status, 2);
+  EXPECT_EQ(v.err,
+            "solwave: punch: error: v1 (V(2,2)) = 1234.5 does not fit in F5.0 (5 "
+            "columns): it takes 6 as \"1234.5\"\n");
+  EXPECT_EQ(solwave("punch --iprint 1").err,
+            "solwave: punch: error: KMAX is not given (kmax, or --kmax)\n");
+}
+
+TEST(PunchCommand, WarnsOfWhatCheckWarnsOf) {
+  // DT = .006: c*DT/DX = sqrt(20)*.006/.02 = 1.342 (decks/unstable.deck).
+  const Outcome o = solwave("punch --kmax 1 --iprint 1 --dt .006");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_EQ(o.err,
+            "solwave: <stdout>:3:1: warning: the Courant number c*DT/DX is 1.342, not below 1, "
+            "with c = sqrt(T0*DX/MASS) = 4.472 for the linear law: the scheme is unstable and "
+            "the positions grow to asterisks and NaN\n");
+  EXPECT_NE(o.out.find("      .006"), std::string::npos);
+}
+
+TEST(PunchCommand, SpecFile) {
+  const std::string spec = temp_path("fig04.yaml");
+  write_file(spec,
+             "dt: .001\nkmax: 350\niprint: 50\nleft: [40, 40, 40, 40, 40]\n"
+             "runs:\n  - eps: .02\n  - eps: 0\n");
+  const Outcome o = solwave("punch " + spec);
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, read_file(deck("fig04")));
+  const Outcome both = solwave("punch " + spec + " --n 5");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_EQ(both.err,
+            "solwave: punch: error: give the values in the spec file or as options, not both\n");
+  write_file(spec, "runs:\n  - kmax: 1\n    iprint: 1\n    tension: 2\n");
+  const Outcome bad = solwave("punch " + spec);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "solwave: " + spec +
+                         ":4: error: unknown name \"tension\": a run names n, iten, dt, eps, kmax, "
+                         "iprint, left, right, jv, jv2, chain\n");
+  unlink(spec.c_str());
+}
+
+// --- diff ------------------------------------------------------------------
+
+TEST(DiffCommand, SameAcrossDialects) {
+  const Outcome o = solwave("diff " + golden("gfortran", "all") + " " + golden("f2c", "all"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out.substr(o.out.size() - 18), "the same printout\n");
+  const Outcome q =
+      solwave("diff --quiet " + golden("gfortran", "fig01") + " - < " + golden("f2c", "fig01"));
+  EXPECT_EQ(q.status, 0);
+  EXPECT_EQ(q.out, "");
+}
+
+TEST(DiffCommand, DifferAndTolerance) {
+  const Outcome o =
+      solwave("diff " + golden("gfortran", "fig04") + " " + golden("gfortran", "fig05"));
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.out.find("the first at timestep 50, P1 (Y(2)): -0.01620 vs -0.00237"),
+            std::string::npos);
+  EXPECT_EQ(
+      solwave("diff -q --tol 1 " + golden("gfortran", "fig01") + " " + golden("gfortran", "fig03"))
+          .status,
+      1);  // same tables, but the VELOCITIES differ by up to 50
+  EXPECT_EQ(solwave("diff -q --tol 100 " + golden("gfortran", "fig01") + " " +
+                    golden("gfortran", "fig03"))
+                .status,
+            0);
+}
+
+TEST(DiffCommand, Trouble) {
+  const Outcome deck_given = solwave("diff " + deck("fig01") + " " + golden("gfortran", "fig01"));
+  EXPECT_EQ(deck_given.status, 2);
+  EXPECT_EQ(deck_given.err.substr(0, deck_given.err.find(" error:") + 7),
+            "solwave: " + deck("fig01") + ":1: error:");
+  const Outcome missing = solwave("diff /nonexistent/a.out " + golden("gfortran", "fig01"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err,
+            "solwave: /nonexistent/a.out: error: cannot open the printout: No such "
+            "file or directory\n");
+  EXPECT_EQ(solwave("diff " + golden("gfortran", "fig01")).status, 2);  // B missing
+  EXPECT_EQ(
+      solwave("diff --tol -1 " + golden("gfortran", "fig01") + " " + golden("gfortran", "fig01"))
+          .status,
+      2);
+}
+
+// --- run --carriage, card images --------------------------------------------
+
+// POSIX asa(1), written out again here from its text: column 1 removed;
+// '0' a newline first, '1' a form feed, '+' a carriage return for the
+// previous newline (a space when first), anything else single spacing.
+std::string asa(const std::string& text) {
+  std::string out;
+  std::istringstream lines(text);
+  bool first = true;
+  for (std::string line; std::getline(lines, line); first = false) {
+    const char c = line.empty() ? ' ' : line[0];
+    const std::string rest = line.empty() ? "" : line.substr(1);
+    if (c == '+' && !first) out.back() = '\r';
+    out += (c == '0' ? "\n" : c == '1' ? "\f" : "") + rest + "\n";
+  }
+  return out;
+}
+
+TEST(RunCarriage, AsaRendersColumnOne) {
+  for (const char* name : {"fig06", "edges", "unstable"}) {
+    SCOPED_TRACE(name);
+    const Outcome o = solwave(std::string("run --carriage asa ") + deck(name));
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(o.out, asa(read_file(golden("gfortran", name))));
+  }
+  const Outcome fig06 = solwave("run --carriage asa " + deck("fig06"));
+  EXPECT_EQ(fig06.out.substr(0, 13), "\f\n    N= 101 ");
+  EXPECT_EQ(solwave("run --carriage none " + deck("fig06")).out,
+            read_file(golden("gfortran", "fig06")));
+  const std::string path = temp_path("asa.out");
+  EXPECT_EQ(solwave("run --carriage asa --dialect f2c -o " + path + " " + deck("chain-iv")).status,
+            0);
+  EXPECT_EQ(read_file(path), asa(read_file(golden("f2c", "chain-iv"))));
+  unlink(path.c_str());
+  EXPECT_EQ(solwave("run --carriage lpt " + deck("fig06")).status, 2);
+}
+
+TEST(CardImageDecks, RunAndCheck) {
+  // decks/all.deck as 80-byte records without line ends, and with "\r\n".
+  std::istringstream lines(read_file(deck("all")));
+  std::string images, crlf;
+  int cards = 0;
+  for (std::string line; std::getline(lines, line); ++cards) {
+    images += line + std::string(80 - line.size(), ' ');
+    crlf += line + "\r\n";
+  }
+  const std::string image_path = temp_path("all.cards"), crlf_path = temp_path("all-crlf.deck");
+  write_file(image_path, images);
+  write_file(crlf_path, crlf.substr(0, crlf.size() - 2));  // no line end after the last card
+  const std::string expected = read_file(golden("gfortran", "all"));
+  for (const std::string& path : {image_path, crlf_path}) {
+    SCOPED_TRACE(path);
+    const Outcome r = solwave("run " + path);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, expected);
+    EXPECT_EQ(solwave("run --engine literal " + path).out, expected);
+    EXPECT_EQ(solwave("check -q " + path).status, 0);
+  }
+  EXPECT_EQ(solwave("check " + image_path)
+                .out.find(image_path + ": " + std::to_string(cards) +
+                          " cards (80-byte card images), blanks"),
+            0u);
+  unlink(image_path.c_str());
+  unlink(crlf_path.c_str());
+}
+
+}  // namespace
