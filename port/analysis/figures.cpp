@@ -1,0 +1,30 @@
+#include "analysis/figures.hpp"
+
+namespace solwave::analysis {
+
+const std::vector<Figure>& figures() {
+  // Section 3: n = 100, so P_0 .. P_100; "only the middle fifty particles
+  // are shown" in Figures 6 to 9: P25 .. P75, x from 0.5 to 1.5. Figure 7's
+  // text names no timestep; it shows "the same qualitative results" as
+  // Figure 6, and its deck prints the same ones.
+  static const std::vector<Figure> table = {
+      {1, "fig01.deck", {15, 100, 200, 300, 400}, 0, 100, 1, {0}, .001},
+      {2, "fig02.deck", {15, 100, 200, 300, 400}, 0, 100, 1, {0}, .001},
+      {3, "fig03.deck", {15, 100, 200, 300, 400}, 0, 100, 1, {0}, .001},
+      {4, "fig04.deck", {350}, 0, 100, 2, {.02, 0}, .001},
+      {5, "fig05.deck", {350}, 0, 100, 2, {.02, 0}, .001},
+      {6, "fig06.deck", {195, 215, 220, 225, 230, 245, 255, 300}, 25, 75, 1, {.02}, .001},
+      {7, "fig07.deck", {195, 215, 220, 225, 230, 245, 255, 300}, 25, 75, 1, {.02}, .001},
+      {8, "fig08.deck", {350, 380, 410, 480}, 25, 75, 1, {.1}, .0005},
+      {9, "fig09.deck", {250, 340, 380, 430}, 25, 75, 1, {.1}, .0005},
+  };
+  return table;
+}
+
+const Figure* find_figure(int n) {
+  for (const Figure& figure : figures())
+    if (figure.number == n) return &figure;
+  return nullptr;
+}
+
+}  // namespace solwave::analysis

@@ -1,0 +1,84 @@
+// `solwave plot`: a deck or a printout in, a figure of the report as SVG out.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "analysis/plot_request.hpp"
+#include "analysis/series.hpp"
+#include "analysis/svg_plot.hpp"
+#include "cli/analysis_input.hpp"
+#include "cli/commands.hpp"
+
+namespace solwave::cli {
+
+namespace {
+
+struct PlotOptions {
+  std::string input = "-";
+  std::string output = "-";
+  std::optional<int> figure, run;
+  std::string timesteps, particles;
+  bool overlay = false;
+};
+
+int plot_command(const PlotOptions& options) {
+  return with_series(options.input, [&](const analysis::Series& series,
+                                        const std::string& name) {
+    analysis::PlotRequest request;
+    request.figure = options.figure;
+    request.run = options.run;
+    request.overlay = options.overlay;
+    if (!options.timesteps.empty()) request.timesteps = analysis::parse_timesteps(options.timesteps);
+    if (!options.particles.empty()) {
+      const auto [first, last] = analysis::parse_particles(options.particles);
+      request.first_particle = first;
+      request.last_particle = last;
+    }
+    std::vector<std::string> warnings;
+    const analysis::Plot plot = analysis::make_plot(series, request, warnings);
+    for (const std::string& warning : warnings)
+      fmt::print(stderr, "solwave: {}: warning: {}\n", name, warning);
+    return write_output(options.output, analysis::render_svg(plot));
+  });
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app, int& status) {
+  auto options = std::make_shared<PlotOptions>();
+  CLI::App* plot = app.add_subcommand(
+      "plot", "draw a deck's or a printout's timesteps as the report draws its figures (SVG)");
+  plot->add_option("INPUT", options->input,
+                   "a card deck (run through the core) or a printout; - or absent: standard input")
+      ->option_text("DECK|PRINTOUT");
+  plot->add_option("-o,--output", options->output, "write the SVG to FILE (default standard output)")
+      ->option_text("FILE.svg");
+  CLI::Option* figure =
+      plot->add_option("--figure", options->figure,
+                       "draw what figure N of the report shows: its timesteps, its particles, "
+                       "and for 4 and 5 both runs over each other")
+          ->check(CLI::Range(1, 9))
+          ->option_text("N");
+  plot->add_option("--timesteps", options->timesteps,
+                   "the printed timesteps to draw, one panel each (default: all)")
+      ->option_text("LIST")
+      ->excludes(figure);
+  plot->add_option("--particles", options->particles,
+                   "the particles P_A to P_B to draw (default: all)")
+      ->option_text("A:B")
+      ->excludes(figure);
+  plot->add_option("--run", options->run,
+                   "the run to draw, from 1 (default: every run; with --figure, its first run)")
+      ->check(CLI::PositiveNumber)
+      ->option_text("R");
+  plot->add_flag("--overlay", options->overlay,
+                 "draw the runs over each other, one panel a timestep: solid, dotted, dashed")
+      ->excludes(figure);
+  plot->callback([options, &status] { status = plot_command(*options); });
+}
+
+}  // namespace solwave::cli

@@ -1,0 +1,123 @@
+// `solwave plot` and `solwave analyze` as a user runs them, and the
+// checked-in docs/figures/ against what the current build draws and
+// measures (docs/figures/regenerate.sh remakes them; this never runs it).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "helpers.hpp"
+
+namespace solwave::analysis::test {
+namespace {
+
+const std::string kSolwave = SOLWAVE_BINARY;
+
+struct Outcome {
+  std::string out, err;
+  int status;
+};
+
+Outcome solwave(const std::string& args) {
+  std::string err_path = testing::TempDir() + "solwave-analysis-stderr-XXXXXX";
+  close(mkstemp(err_path.data()));
+  const std::string command = kSolwave + " " + args + " 2>" + err_path;
+  FILE* pipe = popen(command.c_str(), "r");
+  Outcome outcome;
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  outcome.err = read_file(err_path);
+  unlink(err_path.c_str());
+  return outcome;
+}
+
+TEST(Commands, CheckedInFiguresAreWhatTheBuildDraws) {
+  for (int n = 1; n <= 9; ++n) {
+    const std::string name = fmt::format("fig{:02}", n);
+    SCOPED_TRACE(name);
+    const Outcome svg = solwave(fmt::format("plot --figure {} {}", n, deck_path(name)));
+    ASSERT_EQ(svg.status, 0) << svg.err;
+    EXPECT_EQ(svg.err, "");
+    EXPECT_TRUE(svg.out == read_file(kSource + "/docs/figures/" + name + ".svg"))
+        << "docs/figures/" << name << ".svg is stale: run docs/figures/regenerate.sh";
+    const Outcome text = solwave(fmt::format("analyze --figure {} {}", n, deck_path(name)));
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_TRUE(text.out == read_file(kSource + "/docs/figures/" + name + ".txt"))
+        << "docs/figures/" << name << ".txt is stale: run docs/figures/regenerate.sh";
+  }
+}
+
+TEST(Commands, PlotFromADeckAndFromItsPrintoutAreTheSameBytes) {
+  const Outcome deck = solwave("plot --figure 6 " + deck_path("fig06"));
+  const Outcome printout = solwave("plot --figure 6 " + golden_path("f2c", "fig06"));
+  ASSERT_EQ(deck.status, 0) << deck.err;
+  ASSERT_EQ(printout.status, 0) << printout.err;
+  EXPECT_TRUE(deck.out == printout.out);
+  // Standard input, either kind.
+  EXPECT_TRUE(solwave("plot --figure 6 < " + deck_path("fig06")).out == deck.out);
+  EXPECT_TRUE(solwave("plot --figure 6 - < " + golden_path("gfortran", "fig06")).out == deck.out);
+}
+
+TEST(Commands, PlotOptionsAndOutputFile) {
+  const std::string path = testing::TempDir() + "solwave-plot-test.svg";
+  const Outcome o = solwave("plot --timesteps 15,100 --particles 0:50 -o " + path + " " +
+                            deck_path("fig01"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, "");
+  const std::string svg = read_file(path);
+  unlink(path.c_str());
+  EXPECT_NE(svg.find(">t100</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">t200</text>"), std::string::npos);
+}
+
+TEST(Commands, AnalyzeFindsFigure6sMergeAndSeparation) {
+  const Outcome o = solwave("analyze --figure 6 " + deck_path("fig06"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("  t215: merge: waves 1 and 2 of t195 are one wave"), std::string::npos);
+  EXPECT_NE(o.out.find("  t230: separation: wave 1 of t225 is waves 1 and 2"), std::string::npos);
+  const Outcome csv = solwave("analyze --format csv --run 1 " + golden_path("gfortran", "fig06"));
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_NE(csv.out.find("\n1,200,0.2,n/a,1,46,"), std::string::npos);
+  EXPECT_NE(csv.out.find(",merge,1+2\n"), std::string::npos);
+}
+
+TEST(Commands, ErrorsNameTheInputAndExit2) {
+  Outcome o = solwave("plot --figure 8 " + deck_path("fig06"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err, "solwave: " + deck_path("fig06") + ": error: run 1 did not print timestep 350\n");
+
+  o = solwave("analyze /nonexistent/deck");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err, "solwave: /nonexistent/deck: error: cannot open: No such file or directory\n");
+
+  o = solwave("plot --figure 10 " + deck_path("fig06"));
+  EXPECT_EQ(o.status, 2);
+  o = solwave("plot --figure 6 --timesteps 15 " + deck_path("fig06"));
+  EXPECT_EQ(o.status, 2);
+  o = solwave("analyze --format pdf " + deck_path("fig06"));
+  EXPECT_EQ(o.status, 2);
+
+  // A bad card: the core's message.
+  o = solwave("analyze < " + kSource + "/decks/README.md");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_TRUE(o.err.starts_with("solwave: <stdin>:")) << o.err;
+
+  // A plot of another figure's deck says what differs.
+  o = solwave("plot --figure 6 " + deck_path("fig01"));
+  EXPECT_EQ(o.status, 0);
+  EXPECT_EQ(o.err, "solwave: " + deck_path("fig01") +
+                       ": warning: figure 6 is eps = 0.02, dt = 0.001; run 1 of the input has "
+                       "eps = 0, dt = 0.001\n");
+}
+
+}  // namespace
+}  // namespace solwave::analysis::test
