@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer target of the fuzz preset for SECONDS, from the seeds
+# (fuzz/seeds, fuzz/regressions, and decks/ for the deck and card reader
+# targets), and prints the executions each ran. A crash leaves its input in
+# BUILD/fuzz-artifacts/; keep it under fuzz/regressions/TARGET/ once fixed.
+#
+#   fuzz/run.sh [BUILD [SECONDS [TARGET...]]]   (default build/fuzz 60, all four)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+source_dir=$(dirname "$here")
+build=${1:-$source_dir/build/fuzz}
+seconds=${2:-60}
+shift $(( $# < 2 ? $# : 2 ))
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(format edit card_reader deck)
+
+seeds=$build/fuzz-seeds
+mkdir -p "$seeds/deck" "$seeds/card_reader" "$build/fuzz-artifacts"
+# A deck is a seed of the deck target with each options byte of interest
+# (dialect, blank mode; the core's double precision, CSV, energy), and of
+# the card reader target with each FORMAT, 16 items a READ.
+for deck in "$source_dir"/decks/*.deck; do
+  name=$(basename "$deck" .deck)
+  for options in 0 1 2 4 8 16; do
+    { printf "\\$(printf %03o "$options")"; cat "$deck"; } > "$seeds/deck/$name-$options"
+  done
+  for format in 0 1 2 3; do
+    { printf "\\$(printf %03o $((format + 128)))"; cat "$deck"; } > "$seeds/card_reader/$name-$format"
+  done
+done
+
+declare -A max_len=([format]=600 [edit]=64 [card_reader]=4096 [deck]=4096)
+status=0
+for target in "${targets[@]}"; do
+  corpus=$build/fuzz-corpus/$target
+  mkdir -p "$corpus"
+  dirs=("$corpus")
+  for dir in "$here/seeds/$target" "$here/regressions/$target" "$seeds/$target"; do
+    [ -d "$dir" ] && dirs+=("$dir")
+  done
+  dict=()
+  [ -f "$here/$target.dict" ] && dict=(-dict="$here/$target.dict")
+  log=$build/fuzz-$target.log
+  if "$build/fuzz/${target}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -max_len="${max_len[$target]}" -print_final_stats=1 \
+      -artifact_prefix="$build/fuzz-artifacts/$target-" "${dict[@]}" "${dirs[@]}" > "$log" 2>&1; then
+    result=ok
+  else
+    result=FAILED
+    status=1
+    tail -40 "$log"
+  fi
+  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  corpus_size=$(ls "$corpus" | wc -l)
+  printf '%-12s %s  %s executions in %s s, corpus %s\n' "$target" "$result" \
+    "${executions:-?}" "$seconds" "$corpus_size"
+done
+exit $status

@@ -1,0 +1,205 @@
+// The command against what its surroundings can do to it: decks that are not
+// files of cards, output that cannot be written, a reader that goes away.
+// The tests run as root in CI, so no file is made unreadable by its mode:
+// a directory, a path through a file, /proc/self/mem (which cannot be read
+// at offset 0) and /proc and /sys files take their place.
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "robustness/robust_support.hpp"
+
+extern char** environ;
+
+namespace solwave::test {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = SOLWAVE_SOURCE_DIR;
+const std::string kSolwave = SOLWAVE_BINARY;
+const std::string kFig01 = kSource + "/decks/fig01.deck";
+
+ProgramOutcome solwave(std::vector<std::string> args, const std::string& input = "") {
+  args.insert(args.begin(), kSolwave);
+  return run_with_input(args, input);
+}
+
+std::string temp_dir() {
+  const fs::path dir = fs::path(testing::TempDir()) / "solwave-cli-faults";
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+TEST(DeckFaults, ADirectoryIsNotADeck) {
+  const std::string dir = temp_dir();
+  const ProgramOutcome o = solwave({"run", dir});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err, "solwave: " + dir +
+                       ":0:0: error: cannot read the deck: it is a directory, not a file of "
+                       "cards\n");
+}
+
+TEST(DeckFaults, MissingAndImpossiblePaths) {
+  const ProgramOutcome missing = solwave({"run", "no-such.deck"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err,
+            "solwave: no-such.deck:0:0: error: cannot open the deck: No such file or directory\n");
+  const ProgramOutcome through_a_file = solwave({"run", kFig01 + "/card"});
+  EXPECT_EQ(through_a_file.status, 2);
+  EXPECT_EQ(through_a_file.err, "solwave: " + kFig01 +
+                                    "/card:0:0: error: cannot open the deck: Not a directory\n");
+}
+
+// A file that opens but cannot be read: the read error is named at the card
+// being read, not taken for the end of the deck.
+TEST(DeckFaults, AReadErrorIsNotTheEndOfTheDeck) {
+  if (!fs::exists("/proc/self/mem")) GTEST_SKIP() << "no /proc";
+  const ProgramOutcome o = solwave({"run", "/proc/self/mem"});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err,
+            "solwave: /proc/self/mem:1:1: error: cannot read card 1 of the deck: "
+            "Input/output error\n");
+}
+
+TEST(DeckFaults, EmptyAndBinaryFiles) {
+  const std::string dir = temp_dir();
+  const std::string empty = dir + "/empty.deck", binary = dir + "/binary.deck";
+  std::ofstream(empty, std::ios::binary).close();
+  {
+    std::ofstream out(binary, std::ios::binary);
+    const char noise[] = "\x7f" "ELF\x02\x01\x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x03\x00>\n";
+    out.write(noise, sizeof noise - 1);
+  }
+  for (const char* engine : {"core", "literal"}) {
+    const ProgramOutcome e = solwave({"run", "--engine", engine, empty});
+    EXPECT_EQ(e.status, 2);
+    EXPECT_EQ(e.err, "solwave: " + empty +
+                         ":1:1: error: end of deck: READ 1003 needs a card for MASS; FORMAT 1003 "
+                         "is (8F10.5)\n");
+    const ProgramOutcome b = solwave({"run", "--engine", engine, binary});
+    EXPECT_EQ(b.status, 2);
+    EXPECT_EQ(b.out, "");
+    EXPECT_EQ(b.err, "solwave: " + binary +
+                         ":1:1: error: bad real \"\\x7fELF\\x02\\x01\\x01\\x00\\x00\\x00\" in "
+                         "columns 1-10 read as MASS by FORMAT 1003 (8F10.5): character 0x7f in a "
+                         "real field\n");
+  }
+}
+
+// Runs solwave with standard output a pipe whose reading end is already
+// closed; returns the status as the shell shows it and standard error.
+ProgramOutcome into_closed_pipe(const std::string& deck, bool ignore_sigpipe) {
+  int fds[2];
+  EXPECT_EQ(pipe(fds), 0);
+  close(fds[0]);
+  const std::string err_path = temp_dir() + "/closed-pipe.err";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t signals;
+  sigemptyset(&signals);
+  if (ignore_sigpipe) {
+    // The parent may leave SIGPIPE ignored and blocked; solwave must end as
+    // quietly all the same.
+    sigaddset(&signals, SIGPIPE);
+    posix_spawnattr_setsigmask(&attributes, &signals);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  }
+  struct sigaction old {}, ignore {};
+  ignore.sa_handler = SIG_IGN;
+  if (ignore_sigpipe) sigaction(SIGPIPE, &ignore, &old);
+  std::vector<char*> argv = {const_cast<char*>(kSolwave.c_str()), const_cast<char*>("run"),
+                             const_cast<char*>(deck.c_str()), nullptr};
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), environ), 0);
+  if (ignore_sigpipe) sigaction(SIGPIPE, &old, nullptr);
+  close(fds[1]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  ProgramOutcome outcome;
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  outcome.err = read_file(err_path);
+  return outcome;
+}
+
+// solwave run deck | head -1: killed by SIGPIPE like cat, with nothing on
+// standard error; the shell shows status 141.
+TEST(OutputFaults, AClosedPipeEndsQuietly) {
+  for (bool ignored : {false, true}) {
+    const ProgramOutcome o = into_closed_pipe(kFig01, ignored);
+    EXPECT_EQ(o.status, 128 + SIGPIPE) << "SIGPIPE ignored: " << ignored;
+    EXPECT_EQ(o.err, "") << "SIGPIPE ignored: " << ignored;
+  }
+  // And as a user types it, with a printout far larger than the pipe holds.
+  const std::string command = "set -o pipefail; " + kSolwave + " run " + kSource +
+                              "/decks/all.deck 2>" + temp_dir() + "/head.err | head -1 >/dev/null";
+  const int status = std::system(("bash -c '" + command + "'").c_str());
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGPIPE);
+  EXPECT_EQ(read_file(temp_dir() + "/head.err"), "");
+}
+
+TEST(OutputFaults, AFullDiskIsReported) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const ProgramOutcome o = solwave({"run", "-o", "/dev/full", kFig01});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err, "solwave: /dev/full: error: cannot write the printout: No space left on device\n");
+  // Standard output on a full disk, and a deck error with it: both told.
+  const std::string command = kSolwave + " run " + kFig01 + " >/dev/full 2>" + temp_dir() +
+                              "/full.err";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(read_file(temp_dir() + "/full.err"),
+            "solwave: <stdout>: error: cannot write the printout: No space left on device\n");
+}
+
+TEST(OutputFaults, AnUnwritableOutputFileIsReported) {
+  const std::string dir = temp_dir();
+  const ProgramOutcome directory = solwave({"run", "-o", dir, kFig01});
+  EXPECT_EQ(directory.status, 2);
+  EXPECT_EQ(directory.err, "solwave: " + dir + ": error: cannot open for writing: Is a directory\n");
+  const ProgramOutcome no_dir = solwave({"run", "-o", dir + "/no/such/dir/out", kFig01});
+  EXPECT_EQ(no_dir.status, 2);
+  EXPECT_EQ(no_dir.err, "solwave: " + dir +
+                            "/no/such/dir/out: error: cannot open for writing: No such file or "
+                            "directory\n");
+  // Opens, then fails to write: /proc/version refuses writes even to root.
+  if (fs::exists("/proc/version")) {
+    const ProgramOutcome proc = solwave({"run", "-o", "/proc/version", kFig01});
+    EXPECT_EQ(proc.status, 2);
+    EXPECT_EQ(proc.err.rfind("solwave: /proc/version: error: ", 0), 0u) << proc.err;
+  }
+}
+
+// The deck is bad and the disk is full: both are told, the deck first.
+TEST(OutputFaults, ABadCardAndAFullDisk) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  std::string deck = read_file(kFig01);
+  deck.replace(deck.find("  400"), 5, "  4x0");
+  const ProgramOutcome o = solwave({"run", "-o", "/dev/full", "-"}, deck);
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err,
+            "solwave: <stdin>:3:29: error: bad integer \"4x0\" in columns 26-30 read as KMAX by "
+            "FORMAT 1002 (2F10.5,3I5): letter 'x' in an integer field\n"
+            "solwave: /dev/full: error: cannot write the printout: No space left on device\n");
+}
+
+}  // namespace
+}  // namespace solwave::test
