@@ -1,0 +1,21 @@
+# Benchmarks (README.md, "Performance"). Built by the default build when
+# Google Benchmark is installed (libbenchmark-dev); no test depends on them
+# and none is timed by ctest.
+#   bench_micro               Fw.d editing and one time step (Google Benchmark)
+#   bench_large_string        the core on N = 10^6 (no deck can punch it)
+#   bench_stream_copy         the memory bandwidth bound for the above
+#   bench_exhaustive_f_edit   all 2^32 floats, exact path against general
+# bench/compare runs them and times solwave against gfortran -O2.
+add_executable(bench_micro micro_benchmarks.cpp)
+target_link_libraries(bench_micro PRIVATE solwave_core solwave_fio benchmark::benchmark)
+# As the core is built: sqrt without errno, so that it vectorises.
+target_compile_options(bench_micro PRIVATE -fno-math-errno)
+
+add_executable(bench_large_string large_string.cpp)
+target_link_libraries(bench_large_string PRIVATE solwave_core)
+
+add_executable(bench_stream_copy stream_copy.cpp)
+target_link_libraries(bench_stream_copy PRIVATE Threads::Threads)
+
+add_executable(bench_exhaustive_f_edit exhaustive_f_edit.cpp)
+target_link_libraries(bench_exhaustive_f_edit PRIVATE solwave_fio Threads::Threads)

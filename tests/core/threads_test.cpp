@@ -1,0 +1,180 @@
+// The stepper's fast paths change no number: a step of the fused loop
+// (blocks of pulls, positions into a second array; AVX2 where the
+// processor has it) is bit for bit the step of eqs. (2.2)-(2.3) as written
+// (all accelerations first, then the update, in SSE2), and a long string
+// stepped on several threads is bit for bit the string stepped on one, for
+// both tension formulas and both precisions, NaNs and their signs
+// included. No timing here: bench/ measures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "core/simulate.hpp"
+#include "core/stepper.hpp"
+#include "core/string_model.hpp"
+#include "core/tension.hpp"
+#include "core/worker_pool.hpp"
+
+namespace solwave::core {
+namespace {
+
+// A model that hides its per-particle dynamics, so that the stepper takes
+// its plain path: model.accelerations() over the whole string, then the
+// update loop.
+template <class Model>
+struct WholeStringModel {
+  static constexpr bool vectorisable = Model::vectorisable;
+  Model& model;
+  template <class Real>
+  void accelerations(const std::vector<Real>& y, const std::vector<Real>& v,
+                     std::vector<Real>& a) {
+    model.accelerations(y, v, a);
+  }
+};
+
+template <class Real>
+bool same_bits(const std::vector<Real>& a, const std::vector<Real>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+}
+
+template <class Real>
+::testing::AssertionResult same_state(const StringState<Real>& a, const StringState<Real>& b) {
+  if (a.timestep != b.timestep) return ::testing::AssertionFailure() << "timestep";
+  if (!same_bits(a.position, b.position)) return ::testing::AssertionFailure() << "position";
+  if (!same_bits(a.velocity, b.velocity)) return ::testing::AssertionFailure() << "velocity";
+  if (!same_bits(a.previous_acceleration, b.previous_acceleration))
+    return ::testing::AssertionFailure() << "previous acceleration";
+  return ::testing::AssertionSuccess();
+}
+
+// A run of the report's string with n particles, Figure 1's velocities at
+// both ends and a bump in the middle. Stable or not, as asked.
+template <class Real>
+Run<Real> long_run(int particles, int tension_formula, Real eps, Real dt, long steps) {
+  Run<Real> run;
+  run.particles = particles;
+  run.string = {Real(0.01), Real(9.8), Real(0.05), Real(0.02), Real(10)};
+  run.tension_formula = tension_formula;
+  run.eps = eps;
+  run.timestep = dt;
+  run.timesteps = steps;
+  run.print_interval = steps;
+  run.initial_velocity.assign(static_cast<std::size_t>(particles), Real(0));
+  for (int i = 1; i <= 6; ++i) {
+    run.initial_velocity[i] = Real(70 - 10 * i);
+    run.initial_velocity[particles - 1 - i] = Real(-10 * i);
+    run.initial_velocity[particles / 2 + i] = Real(7 * i);
+  }
+  return run;
+}
+
+template <class Real>
+long nans(const StringState<Real>& state) {
+  long count = 0;
+  for (Real y : state.position) count += std::isnan(y) ? 1 : 0;
+  return count;
+}
+
+// Returns how many positions ended as NaN.
+template <class Real, class Tension>
+long expect_fused_is_plain(const Run<Real>& run, Tension tension) {
+  StringModel<Real, Tension> fused_model(run.string, tension), plain_model(run.string, tension);
+  WholeStringModel<StringModel<Real, Tension>> whole{plain_model};
+  StringState<Real> fused = initial_state(run), plain = initial_state(run);
+  ExplicitStepper<Real> fused_stepper(run.timestep), plain_stepper(run.timestep);
+  for (long k = 0; k < run.timesteps; ++k) {
+    fused_stepper.do_step(fused_model, fused);
+    plain_stepper.do_step(whole, plain);
+    EXPECT_TRUE(same_state(fused, plain)) << "after step " << k + 1;
+    if (!same_state(fused, plain)) break;
+  }
+  return nans(fused);
+}
+
+TEST(FusedStep, IsThePlainStepBitForBit) {
+  // Stable runs, and runs that blow up to Inf and NaN (dt too long).
+  for (double dt : {0.0005, 0.004}) {
+    const bool to_nan = dt > 0.001;
+    const auto dt_float = static_cast<float>(dt);
+    EXPECT_EQ(expect_fused_is_plain(long_run<float>(1501, 1, 0.1f, dt_float, 300),
+                                    LengthTension<float>(10.0f, 0.1f, 0.02f)) > 0,
+              to_nan);
+    EXPECT_EQ(expect_fused_is_plain(long_run<float>(1501, 2, 0.1f, dt_float, 300),
+                                    SlopeTension<float>(10.0f, 0.1f, 0.02f)) > 0,
+              to_nan);
+    expect_fused_is_plain(long_run<double>(1501, 1, 0.1, dt, 300),
+                          LengthTension<double>(10.0, 0.1, 0.02));
+    expect_fused_is_plain(long_run<double>(1501, 2, 0.1, dt, 300),
+                          SlopeTension<double>(10.0, 0.1, 0.02));
+  }
+}
+
+TEST(FusedStep, ShortStringsAndTheEdgesOfBlocks) {
+  // 512 free particles make one block of the fused loop; 513 two.
+  for (int n : {14, 17, 513, 514, 515, 1025, 1026, 1027})
+    expect_fused_is_plain(long_run<float>(n, 1, 0.02f, 0.001f, 20),
+                          LengthTension<float>(10.0f, 0.02f, 0.02f));
+  for (int n : {0, 1, 2, 3}) {  // at most one free particle
+    core::Run<float> run = long_run<float>(14, 1, 0.02f, 0.001f, 3);
+    run.particles = n;
+    run.initial_velocity.assign(static_cast<std::size_t>(n), 60.0f);
+    const StringState<float> state = simulate(run, {});
+    ASSERT_EQ(state.particles(), static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < state.particles(); ++i)
+      EXPECT_EQ(state.position[i] != 0.0f, i == 1 && n == 3) << n << " " << i;
+  }
+}
+
+template <class Real>
+void expect_threads_change_nothing(const Run<Real>& run, bool to_nan) {
+  const StringState<Real> one = simulate(run, {}, nullptr, 1);
+  bool moved = false;
+  for (Real y : one.position) moved = moved || y != Real(0);
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(nans(one) > 0, to_nan);
+  for (int threads : {2, 3, 4, 7}) {
+    const StringState<Real> many = simulate(run, {}, nullptr, threads);
+    EXPECT_TRUE(same_state(one, many)) << threads << " threads";
+  }
+}
+
+TEST(Threads, ResultsAreThoseOfOneThread) {
+  // 7 threads of at least kParticlesPerThread particles each, and an odd
+  // number of particles, so that the last part is short.
+  const int n = static_cast<int>(7 * kParticlesPerThread) + 1001;
+  expect_threads_change_nothing(long_run<double>(n, 1, 0.1, 0.0005, 40), false);
+  expect_threads_change_nothing(long_run<double>(n, 2, 0.1, 0.0005, 40), false);
+  expect_threads_change_nothing(long_run<float>(n, 1, 0.1f, 0.004f, 200), true);
+  expect_threads_change_nothing(long_run<float>(n, 2, 0.1f, 0.004f, 200), true);
+}
+
+TEST(Threads, AStepUsesThemOnlyForALongString) {
+  const StringParameters<double> string{0.01, 0.0, 0.0, 0.02, 10.0};
+  StringModel<double, LengthTension<double>> model(string,
+                                                   LengthTension<double>(10.0, 0.0, 0.02));
+  WorkerPool pool(4);
+  ExplicitStepper<double> stepper(0.001, &pool);
+  StringState<double> short_string(510), long_string(4 * kParticlesPerThread + 2);
+  stepper.do_step(model, short_string);
+  EXPECT_EQ(stepper.threads_used(), 1);
+  stepper.do_step(model, long_string);
+  EXPECT_EQ(stepper.threads_used(), 4);
+}
+
+TEST(WorkerPool, RunsEveryTaskOnceAndWaitsForAll) {
+  for (int threads : {1, 2, 5}) {
+    WorkerPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    std::vector<int> runs(static_cast<std::size_t>(threads), 0);
+    for (int round = 0; round < 1000; ++round) {
+      auto task = [&](int t) { ++runs[static_cast<std::size_t>(t)]; };
+      pool.run(task);
+    }
+    for (int count : runs) EXPECT_EQ(count, 1000);
+  }
+}
+
+}  // namespace
+}  // namespace solwave::core
