@@ -20,6 +20,20 @@ add_subdirectory(port)
 # The command comes last: it links every engine the libraries above define.
 add_subdirectory(port/cli)
 
+# Benchmarks (bench/), when Google Benchmark is installed; nothing else
+# depends on them.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+else()
+  message(STATUS "Google Benchmark missing (libbenchmark-dev): bench/ is not built")
+endif()
+
+# Fuzz targets (fuzz/): a library the robustness tests use; with
+# SOLWAVE_FUZZ (the "fuzz" preset, clang++) also the libFuzzer executables.
+option(SOLWAVE_FUZZ "build the libFuzzer executables of fuzz/ (clang++)" OFF)
+add_subdirectory(fuzz)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -6,6 +6,7 @@ add_library(solwave_fio
   fortran_io/format.cpp
   fortran_io/printer.cpp
   fortran_io/card_reader.cpp
+  fortran_io/carriage.cpp
 )
 target_include_directories(solwave_fio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(solwave_fio PUBLIC fmt::fmt)
@@ -20,14 +21,18 @@ target_link_libraries(solwave_literal PUBLIC solwave_fio)
 add_library(solwave_core
   core/csv_table.cpp
   core/deck_cards.cpp
+  core/deck_walk.cpp
   core/energy.cpp
   core/printout.cpp
   core/progress.cpp
   core/run_deck.cpp
   core/simulate.cpp
+  core/worker_pool.cpp
 )
 target_include_directories(solwave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(solwave_core PUBLIC solwave_fio)
+# Threads: the stepper's WorkerPool for long strings (core/worker_pool.hpp).
+find_package(Threads REQUIRED)
+target_link_libraries(solwave_core PUBLIC solwave_fio Threads::Threads)
 # The per-particle loops marked omp simd are vectorised and no others
 # (core/loops.hpp says which and why): SSE2 sqrt, add, multiply and divide
 # are correctly rounded lane by lane and nothing is reassociated (no
@@ -37,3 +42,40 @@ target_link_libraries(solwave_core PUBLIC solwave_fio)
 # sqrt needs no branch and its loop can be vectorised.
 target_compile_options(solwave_core PUBLIC -fopenmp-simd)
 target_compile_options(solwave_core PRIVATE -fno-tree-vectorize -fno-math-errno)
+
+# ---------------------------------------------------------------------------
+# Reading printouts back as data (port/printout/): for diff, plot, analyze.
+add_library(solwave_printout printout/printout_reader.cpp)
+target_include_directories(solwave_printout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(solwave_printout PUBLIC fmt::fmt)
+
+# ---------------------------------------------------------------------------
+# The report's figures drawn again and its waves measured (port/analysis/):
+# for `solwave plot` and `solwave analyze`.
+add_library(solwave_analysis
+  analysis/figures.cpp
+  analysis/plot_request.cpp
+  analysis/report.cpp
+  analysis/series.cpp
+  analysis/svg_plot.cpp
+  analysis/timeline.cpp
+  analysis/wave_finder.cpp
+)
+target_include_directories(solwave_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(solwave_analysis PUBLIC solwave_core solwave_printout fmt::fmt)
+
+# ---------------------------------------------------------------------------
+# Tools for card decks and printouts (port/tools/): check, punch, diff.
+# yaml-cpp reads punch's spec files (YAML, and JSON as YAML's subset) and
+# keeps every scalar as its text, so a value is punched as the decimal given.
+find_package(yaml-cpp REQUIRED)
+add_library(solwave_tools
+  tools/deck_check.cpp
+  tools/deck_listing.cpp
+  tools/deck_punch.cpp
+  tools/printout_diff.cpp
+  tools/punch_deck.cpp
+  tools/punch_spec.cpp
+)
+target_include_directories(solwave_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(solwave_tools PUBLIC solwave_core solwave_printout fmt::fmt PRIVATE yaml-cpp)

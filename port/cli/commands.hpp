@@ -7,5 +7,10 @@
 namespace solwave::cli {
 
 void add_run_command(CLI::App& app, int& status);
+void add_check_command(CLI::App& app, int& status);
+void add_punch_command(CLI::App& app, int& status);
+void add_diff_command(CLI::App& app, int& status);
+void add_plot_command(CLI::App& app, int& status);
+void add_analyze_command(CLI::App& app, int& status);
 
 }  // namespace solwave::cli

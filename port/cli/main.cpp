@@ -20,6 +20,11 @@ int main(int argc, char** argv) {
 
   int status = 0;
   solwave::cli::add_run_command(app, status);
+  solwave::cli::add_check_command(app, status);
+  solwave::cli::add_punch_command(app, status);
+  solwave::cli::add_diff_command(app, status);
+  solwave::cli::add_plot_command(app, status);
+  solwave::cli::add_analyze_command(app, status);
 
   // `solwave` alone, or `solwave DECK`, is `solwave run ...`.
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -2,21 +2,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <new>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "cli/choice.hpp"
 #include "cli/commands.hpp"
+#include "cli/deck_input.hpp"
 #include "fortran_io/card_reader.hpp"
+#include "fortran_io/carriage.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/printer.hpp"
 #include "literal/solwave_literal.hpp"
@@ -27,6 +32,10 @@
 namespace solwave::cli {
 namespace {
 
+// Exit status of an internal error: a bug, not bad input (sysexits.h's
+// EX_SOFTWARE), so that scripts and the fuzzers can tell the two apart.
+constexpr int kInternalError = 70;
+
 // Messages that are not about a card still use "solwave: WHERE: error: ...".
 int fail(const std::string& where, const std::string& message) {
   std::fflush(stdout);
@@ -34,19 +43,50 @@ int fail(const std::string& where, const std::string& message) {
   return 2;
 }
 
+// A closed pipe (solwave run deck | head -1) ends the command quietly, as
+// it ends cat or grep: killed by SIGPIPE, nothing on standard error, status
+// 141 in the shell. The default action is restored in case the parent left
+// SIGPIPE ignored or blocked, which would turn the closed pipe into an EPIPE
+// write error and a message.
+void die_quietly_on_closed_pipe() {
+  std::signal(SIGPIPE, SIG_DFL);
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  sigprocmask(SIG_UNBLOCK, &pipe_signal, nullptr);
+}
+
+void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer& printer) {
+  if (options.engine == Engine::literal) {
+    literal::run(cards, printer);
+    return;
+  }
+#ifdef SOLWAVE_HAVE_CORE
+  core::DeckOptions deck_options;
+  deck_options.precision =
+      options.double_precision ? core::Precision::double_precision : core::Precision::single;
+  deck_options.format = options.csv ? core::TableFormat::csv : core::TableFormat::printout;
+  deck_options.energy = options.energy;
+  deck_options.threads = options.threads;
+  deck_options.progress = isatty(STDERR_FILENO) != 0;
+  core::run_deck(cards, printer, deck_options, std::cerr);
+#else
+  literal::run(cards, printer);
+#endif
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
-  const bool from_stdin = options.deck == "-";
-  const std::string deck_name = from_stdin ? "<stdin>" : options.deck;
+  die_quietly_on_closed_pipe();
 
-  std::ifstream file;
-  if (!from_stdin) {
-    file.open(options.deck, std::ios::binary);
-    if (!file) return fail(deck_name + ":0:0", fmt::format("cannot open the deck: {}",
-                                                            std::strerror(errno)));
+  std::optional<DeckInput> deck;
+  try {
+    deck.emplace(options.deck);
+  } catch (const DeckOpenError& error) {
+    // Card 0: no card was read.
+    return fail((options.deck == "-" ? "<stdin>" : options.deck) + ":0:0", error.what());
   }
-  std::istream& in = from_stdin ? std::cin : file;
 
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out_file(nullptr, &std::fclose);
@@ -58,36 +98,46 @@ int run_command(const RunOptions& options) {
     out = out_file.get();
   }
 
-  fio::CardReader cards(in, deck_name, options.blank);
-  fio::Printer printer(options.dialect, out);
+  fio::CardReader cards(deck->stream(), deck->name(), options.blank);
+  fio::CarriageFilter carriage(out, options.carriage_asa);  // --carriage asa: column 1 rendered
+  fio::Printer printer(options.dialect, carriage.file());
+  // Set when the run stopped at a card: printed after the printout is out.
+  std::string deck_message;
   try {
-    try {
-      if (options.engine == Engine::literal) {
-        literal::run(cards, printer);
-      } else {
-#ifdef SOLWAVE_HAVE_CORE
-        core::DeckOptions deck_options;
-        deck_options.precision = options.double_precision ? core::Precision::double_precision
-                                                          : core::Precision::single;
-        deck_options.format = options.csv ? core::TableFormat::csv : core::TableFormat::printout;
-        deck_options.energy = options.energy;
-        deck_options.progress = isatty(STDERR_FILENO) != 0;
-        core::run_deck(cards, printer, deck_options, std::cerr);
-#else
-        literal::run(cards, printer);
-#endif
-      }
-    } catch (const fio::DeckError& error) {
-      printer.flush();  // what was printed before the bad card is kept
-      std::fflush(out);
-      fmt::print(stderr, "solwave: {}\n", error.what());
-      return 2;
-    }
-    printer.flush();
-    if (out_file && std::fclose(out_file.release()) != 0)
-      return fail(out_name, fmt::format("cannot write the printout: {}", std::strerror(errno)));
+    run_engine(options, cards, printer);
+  } catch (const fio::DeckError& error) {
+    deck_message = error.what();
+  } catch (const DeckReadError& error) {
+    deck_message = fmt::format("{}:{}:1: error: cannot read card {} of the deck: {}",
+                               deck->name(), cards.cards_read() + 1, cards.cards_read() + 1,
+                               error.what());
   } catch (const fio::OutputError& error) {
     return fail(out_name, error.what());
+  } catch (const std::bad_alloc&) {
+    deck_message = deck->name() + ":" + std::to_string(cards.cards_read()) +
+                   ":1: error: out of memory running the deck";
+  } catch (const std::exception& error) {
+    try {
+      printer.flush();
+    } catch (const fio::OutputError&) {
+    }
+    fmt::print(stderr, "solwave: {}:{}: internal error: {} (please report it, with the deck)\n",
+               deck->name(), cards.cards_read(), error.what());
+    return kInternalError;
+  }
+  // Everything printed before the bad card is written out, then the message.
+  try {
+    printer.flush();
+    carriage.finish();
+    if (out_file && std::fclose(out_file.release()) != 0)
+      throw fio::OutputError(fmt::format("cannot write the printout: {}", std::strerror(errno)));
+  } catch (const fio::OutputError& error) {
+    if (!deck_message.empty()) fmt::print(stderr, "solwave: {}\n", deck_message);
+    return fail(out_name, error.what());
+  }
+  if (!deck_message.empty()) {
+    fmt::print(stderr, "solwave: {}\n", deck_message);
+    return 2;
   }
   return 0;
 }
@@ -115,10 +165,19 @@ void add_run_command(CLI::App& app, int& status) {
                    "core engine: the printout (default) or a CSV table "
                    "run,timestep,t,particle,x,y,v");
   run->add_flag("--energy", options->energy, "core engine: an energy line per printed timestep");
+  run->add_option("--threads", options->threads,
+                  "core engine: step long strings on up to N threads, one per 16384 "
+                  "particles; the same numbers on any count (default 1)")
+      ->option_text("N")
+      ->check(CLI::Range(1, 256));
+  add_choice<bool>(*run, "--carriage", options->carriage_asa, {{"none", false}, {"asa", true}},
+                   "column 1: printed as data (none, default) or as a line printer's carriage "
+                   "control, as asa(1) renders it (asa)");
   run->callback([options, &status] {
     if (options->engine == Engine::literal &&
-        (options->double_precision || options->csv || options->energy)) {
-      status = fail("solwave run", "--precision, --format and --energy need --engine core");
+        (options->double_precision || options->csv || options->energy || options->threads != 1)) {
+      status = fail("solwave run",
+                    "--precision, --format, --energy and --threads need --engine core");
       return;
     }
     status = run_command(*options);

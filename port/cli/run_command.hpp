@@ -18,6 +18,8 @@ struct RunOptions {
   bool double_precision = false;  // core only
   bool csv = false;               // core only
   bool energy = false;            // core only
+  int threads = 1;                // core only: --threads N
+  bool carriage_asa = false;      // --carriage asa: render column 1 as asa(1) does
 };
 
 // Returns the exit status: 0, or 2 after a message on standard error.

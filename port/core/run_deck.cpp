@@ -1,11 +1,5 @@
-// The deck front end: the 1972 program's control flow over its cards,
-// statements 5 to 180 and the IF chain after the run, without a GO TO:
-//
-//   READ 1003 constants                               once
-//   5   READ 1001 N card, PRINT 2000                  loop: strings
-//   9   READ 1002 DT card                             loop: timesteps
-//   15  READ 1001 IV card, READ 1004 twice, run       loop: while IV = 0
-//       ... IF(ITEPS.EQ.0) GO TO 9, IF(IEND.EQ.0) GO TO 5, STOP
+// The deck front end: walks the 1972 program's cards (core/deck_walk.hpp)
+// and runs each run they describe.
 #include "core/run_deck.hpp"
 
 #include <algorithm>
@@ -15,6 +9,7 @@
 
 #include "core/csv_table.hpp"
 #include "core/deck_cards.hpp"
+#include "core/deck_walk.hpp"
 #include "core/energy.hpp"
 #include "core/printout.hpp"
 #include "core/simulate.hpp"
@@ -24,15 +19,15 @@ namespace solwave::core {
 
 namespace {
 
-// The 1972 program's DIMENSION X(510),Y(510),V(510,2),...
-constexpr int kProgramDimension = 510;
-
 template <class Real>
-class DeckRunner {
+class DeckRunner : private DeckVisitor<Real> {
  public:
   DeckRunner(fio::CardReader& cards, fio::Printer& printer, const DeckOptions& options,
              std::ostream& warnings)
-      : cards_(cards), warnings_(warnings), progress_(warnings, options.progress) {
+      : cards_(cards),
+        warnings_(warnings),
+        progress_(warnings, options.progress),
+        threads_(options.threads) {
     if (options.format == TableFormat::printout) {
       printout_ = std::make_unique<Printout<Real>>(printer);
       observers_.push_back(printout_.get());
@@ -46,24 +41,7 @@ class DeckRunner {
     }
   }
 
-  void run() {
-    const ConstantsCard<Real> constants = cards_.read_constants();
-    for (;;) {  // 5
-      const StringCard string = cards_.read_string();
-      if (printout_) printout_->page_eject();
-      check(string);
-      for (;;) {  // 9
-        const TimestepCard<Real> timestep = cards_.read_timestep();
-        VelocityCard velocities;
-        do {  // 15
-          velocities = cards_.read_velocity_ranges();
-          run_one(make_run(constants, string, timestep, velocities), timestep);
-        } while (velocities.last_velocities == 0);
-        if (timestep.last_timestep != 0) break;
-      }
-      if (string.last_string != 0) return;  // STOP
-    }
-  }
+  void run() { walk_deck(cards_, *this); }
 
  private:
   void warn(const fio::FieldLocation& field, const std::string& message) {
@@ -75,32 +53,32 @@ class DeckRunner {
     throw fio::DeckError(cards_.cards().deck_name(), field.card, field.first_column, message);
   }
 
-  void check(const StringCard& string) {
-    if (string.particles > kProgramDimension)
-      warn(string.particles_field,
-           "N = " + std::to_string(string.particles) +
-               " is more than the 1972 program's DIMENSION 510 could hold; running it anyway");
-    if (string.tension_formula != 1 && string.tension_formula != 2)
-      warn(string.tension_formula_field,
-           "ITEN = " + std::to_string(string.tension_formula) +
-               " is neither 1 nor 2: GO TO (99,110),ITEN falls through to tension formula 1");
+  void report(const std::vector<ProgramLimit>& limits) {
+    for (const ProgramLimit& limit : limits)
+      if (limit.stops) fail(limit.field, limit.message);
+    for (const ProgramLimit& limit : limits) warn(limit.field, limit.message);
   }
 
-  // Reads the velocity cards and describes the run.
-  Run<Real> make_run(const ConstantsCard<Real>& constants, const StringCard& string,
-                     const TimestepCard<Real>& timestep, const VelocityCard& ranges) {
-    const int jv = ranges.first_last, jv2 = ranges.second_first;
-    if (jv2 < 1)
-      fail(ranges.second_first_field,
-           "JV2 = " + std::to_string(jv2) +
-               ": READ 1004,(V(I,2),I=JV2,100) would store V(" + std::to_string(jv2) +
-               ",2), outside the velocity array, whose first index is 1");
-    if (jv > kProgramDimension)
-      warn(ranges.first_last_field,
-           "JV = " + std::to_string(jv) +
-               ": READ 1004,(V(I,2),I=2,JV) overruns the 1972 program's V(510,2); running it "
-               "anyway");
+  void string(const StringCard& string) override {
+    if (printout_) printout_->page_eject();
+    report(string_limits(string));
+  }
 
+  void velocity_ranges(const StringCard&, const VelocityCard& ranges) override {
+    report(velocity_limits(ranges));
+  }
+
+  void run(const ConstantsCard<Real>& constants, const StringCard& string,
+           const TimestepCard<Real>& timestep, const VelocityCard& ranges,
+           const std::vector<Real>& v) override {
+    run_one(make_run(constants, string, timestep, ranges, v), timestep);
+  }
+
+  // Describes the run from its cards.
+  Run<Real> make_run(const ConstantsCard<Real>& constants, const StringCard& string,
+                     const TimestepCard<Real>& timestep, const VelocityCard& ranges,
+                     const std::vector<Real>& v) {
+    const int jv = ranges.first_last, jv2 = ranges.second_first;
     Run<Real> run;
     run.number = ++runs_;
     run.particles = string.particles;
@@ -111,14 +89,6 @@ class DeckRunner {
     run.timestep = timestep.timestep;
     run.timesteps = timestep.timesteps;
     run.print_interval = timestep.print_interval;
-
-    // V(I,2) from I = 1, zero as statement 15 leaves V(1..N,2). Entries past
-    // N keep stale values in the program, but only the ones just read are
-    // printed, and none past N-1 moves a particle.
-    std::vector<Real> v(static_cast<std::size_t>(std::max({string.particles, jv, 100})) + 1,
-                        Real(0));
-    cards_.read_velocities(v, 2, jv);
-    cards_.read_velocities(v, jv2, kSecondVelocitiesLast);
     run.listed_velocities = {listed(v, 2, jv), listed(v, jv2, kSecondVelocitiesLast)};
     // Index I is particle I-1.
     run.initial_velocity.assign(v.begin() + 1, v.begin() + 1 + std::max(string.particles, 0));
@@ -132,17 +102,16 @@ class DeckRunner {
 
   void run_one(const Run<Real>& run, const TimestepCard<Real>& timestep) {
     try {
-      simulate(run, observers_, &progress_);
+      simulate(run, observers_, &progress_, threads_);
     } catch (const PrintIntervalZero&) {
-      fail(timestep.print_interval_field,
-           "IPRINT = 0: MOD(K,IPRINT) divides by zero after timestep 1, where the 1972 "
-           "program dies; IPRINT must not be 0");
+      fail(timestep.print_interval_field, print_interval_zero_message());
     }
   }
 
   DeckCards<Real> cards_;
   std::ostream& warnings_;
   ProgressMeter progress_;
+  int threads_;
   std::unique_ptr<Printout<Real>> printout_;
   std::unique_ptr<CsvTable<Real>> csv_;
   std::unique_ptr<EnergyLine<Real>> energy_;

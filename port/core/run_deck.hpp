@@ -18,6 +18,7 @@ struct DeckOptions {
   TableFormat format = TableFormat::printout;
   bool energy = false;    // an energy line per printed timestep
   bool progress = false;  // progress on the warnings stream for long runs
+  int threads = 1;        // threads for long strings; the same numbers on any count
 };
 
 // Runs every run of the deck, in order, until the program's STOP. Bad cards

@@ -1,5 +1,8 @@
 #include "core/simulate.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include "core/stepper.hpp"
 #include "core/string_model.hpp"
 
@@ -17,16 +20,20 @@ void notify(const std::vector<Observer<Real>*>& observers, const Run<Real>& run,
 
 template <class Real>
 StringState<Real> simulate(const Run<Real>& run, const std::vector<Observer<Real>*>& observers,
-                           ProgressMeter* progress) {
+                           ProgressMeter* progress, int threads) {
   StringState<Real> state = initial_state(run);
   for (Observer<Real>* observer : observers) observer->begin_run(run);
   notify(observers, run, state);  // TIMESTEP 0
   if (run.print_interval == 0) throw PrintIntervalZero();
 
   if (progress) progress->begin_run(run.number, run.timesteps, state.particles());
+  // Threads only where each has enough particles to be worth its join.
+  std::optional<WorkerPool> pool;
+  const auto useful = static_cast<int>(state.particles() / kParticlesPerThread);
+  if (std::min(threads, useful) > 1) pool.emplace(std::min(threads, useful));
   with_tension(run, [&](auto tension) {
     StringModel<Real, decltype(tension)> model(run.string, tension);
-    ExplicitStepper<Real> stepper(run.timestep);
+    ExplicitStepper<Real> stepper(run.timestep, pool ? &*pool : nullptr);
     do {  // statements 39 to 180
       stepper.do_step(model, state);
       if (state.timestep % run.print_interval == 0) notify(observers, run, state);
@@ -38,8 +45,8 @@ StringState<Real> simulate(const Run<Real>& run, const std::vector<Observer<Real
 }
 
 template StringState<float> simulate(const Run<float>&, const std::vector<Observer<float>*>&,
-                                     ProgressMeter*);
+                                     ProgressMeter*, int);
 template StringState<double> simulate(const Run<double>&, const std::vector<Observer<double>*>&,
-                                      ProgressMeter*);
+                                      ProgressMeter*, int);
 
 }  // namespace solwave::core

@@ -20,16 +20,18 @@ class PrintIntervalZero : public std::domain_error {
   PrintIntervalZero() : std::domain_error("IPRINT = 0: MOD(K,IPRINT) divides by zero") {}
 };
 
-// Returns the state at the end of the run (t_k, k = max(KMAX, 1)).
+// Returns the state at the end of the run (t_k, k = max(KMAX, 1)). With
+// threads > 1 a long string is stepped on that many threads, to the same
+// numbers (stepper.hpp); a short one on one thread whatever threads says.
 template <class Real>
 StringState<Real> simulate(const Run<Real>& run, const std::vector<Observer<Real>*>& observers,
-                           ProgressMeter* progress = nullptr);
+                           ProgressMeter* progress = nullptr, int threads = 1);
 
 extern template StringState<float> simulate(const Run<float>&,
                                             const std::vector<Observer<float>*>&,
-                                            ProgressMeter*);
+                                            ProgressMeter*, int);
 extern template StringState<double> simulate(const Run<double>&,
                                              const std::vector<Observer<double>*>&,
-                                             ProgressMeter*);
+                                             ProgressMeter*, int);
 
 }  // namespace solwave::core

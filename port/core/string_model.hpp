@@ -28,20 +28,57 @@ struct StringParameters {
   Real reference_tension = 0;  // T0
 };
 
+// Eq. (2.1) for one particle, as a small value type: the constants it
+// needs and nothing else, so that a loop can hold it in registers.
+template <class Real, class Tension>
+struct ParticleDynamics {
+  ParticleDynamics(const StringParameters<Real>& string, Tension tension)
+      : tension(tension),
+        segment_squared(string.segment * string.segment),  // DXSQ=DX**2
+        viscosity(string.viscosity),
+        weight(string.mass * string.gravity),  // MASS*G
+        mass(string.mass) {}
+
+  // The pull |T| dy/r of the segment from a particle at y_left to its
+  // neighbour at y_right: statements 50 and 100 (or 120) of the program,
+  // and the first or second term of statement 140.
+  Real segment_pull(Real y_left, Real y_right) const {
+    const Real dy = y_right - y_left;
+    // R(I)=SQRT(DXSQ+(Y(IP1)-Y(I))**2), eq. (2.5)
+    const Real length = std::sqrt(segment_squared + dy * dy);
+    // T(I)*(Y(IP1)-Y(I))/R(I)
+    return (tension(dy, length) * dy) / length;
+  }
+
+  // a_i from the pulls of its two segments and its velocity: statement 140.
+  Real acceleration(Real pull_before, Real pull_after, Real velocity) const {
+    // A(I,2)=T(I)*..../R(I)-T(IM1)*..../R(IM1)-ALPHA*V(I,2)-MASS*G
+    // A(I,2)=A(I,2)/MASS
+    return (((pull_after - pull_before) - viscosity * velocity) - weight) / mass;
+  }
+
+  Tension tension;
+  Real segment_squared;
+  Real viscosity;  // ALPHA
+  Real weight;     // MASS*G
+  Real mass;
+};
+
 template <class Real, class Tension>
 class StringModel {
  public:
+  using Dynamics = ParticleDynamics<Real, Tension>;
+
   StringModel(const StringParameters<Real>& string, Tension tension)
-      : string_(string),
-        tension_(tension),
-        segment_squared_(string.segment * string.segment),  // DXSQ=DX**2
-        weight_(string.mass * string.gravity) {}             // MASS*G
+      : string_(string), dynamics_(string, tension) {}
 
   // Vectorising is safe when the tension formula can make only one NaN
   // (loops.hpp).
   static constexpr bool vectorisable = Tension::one_nan;
 
-  // Fills acceleration[1 .. N-2] with a_{i,k}; leaves the ends alone.
+  // Fills acceleration[1 .. N-2] with a_{i,k}; leaves the ends alone. The
+  // stepper does the same particle by particle with dynamics()
+  // (stepper.hpp); this is that arithmetic a whole string at a time.
   void accelerations(const std::vector<Real>& position,
                      const std::vector<Real>& velocity,
                      std::vector<Real>& acceleration) {
@@ -51,31 +88,22 @@ class StringModel {
     const Real* v = velocity.data();
     Real* pull = pull_.data();
     Real* a = acceleration.data();
-    const Tension tension = tension_;
-    const Real segment_squared = segment_squared_, viscosity = string_.viscosity,
-               weight = weight_, mass = string_.mass;
+    const Dynamics dynamics = dynamics_;
     for_each_particle<vectorisable>(0, segments, [=](std::size_t s) {
-      const Real dy = y[s + 1] - y[s];
-      // R(I)=SQRT(DXSQ+(Y(IP1)-Y(I))**2), eq. (2.5)
-      const Real length = std::sqrt(segment_squared + dy * dy);
-      // T(I)*(Y(IP1)-Y(I))/R(I)
-      pull[s] = (tension(dy, length) * dy) / length;
+      pull[s] = dynamics.segment_pull(y[s], y[s + 1]);
     });
     for_each_particle<vectorisable>(1, segments, [=](std::size_t i) {
-      // A(I,2)=T(I)*..../R(I)-T(IM1)*..../R(IM1)-ALPHA*V(I,2)-MASS*G
-      // A(I,2)=A(I,2)/MASS
-      a[i] = (((pull[i] - pull[i - 1]) - viscosity * v[i]) - weight) / mass;
+      a[i] = dynamics.acceleration(pull[i - 1], pull[i], v[i]);
     });
   }
 
+  const Dynamics& dynamics() const { return dynamics_; }
   const StringParameters<Real>& string() const { return string_; }
-  const Tension& tension() const { return tension_; }
+  const Tension& tension() const { return dynamics_.tension; }
 
  private:
   StringParameters<Real> string_;
-  Tension tension_;
-  Real segment_squared_;
-  Real weight_;
+  Dynamics dynamics_;
   std::vector<Real> pull_;  // per segment i,i+1: |T| dy/r
 };
 

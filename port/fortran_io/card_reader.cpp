@@ -3,12 +3,17 @@
 // As gfortran 12 reads a formatted sequential file (measured with
 // probe_read.f on read.deck): a card shorter than the format is padded
 // with blanks; a comma inside a numeric field ends that field and the next
-// field starts after it; "\r\n" ends a card like "\n"; a last line without
+// field starts after it; "\r\n" and a lone "\r" end a card like "\n" (as
+// gfortran reads an external file: tests/robustness/data/external_reads.tsv,
+// which also holds the fields it reads from such a record differently from
+// an internal file, FieldSource in edit_input.hpp); a last line without
 // "\n" is still a card; each READ consumes at least one card, even with an
 // empty list; a list longer than the format reverts and reads the next
-// card (X3.9-1978 13.3). Under BlankMode::zero a card shorter than 80
-// columns is padded to 80 before reading, so that, as on a FORTRAN 66
-// card reader, every blank column of the card is a zero.
+// card (X3.9-1978 13.3). A deck of fixed 80-byte records with no line
+// ends at all (a card-image file) is read a record at a time. Under
+// BlankMode::zero a card shorter than 80 columns is padded to 80 before
+// reading, so that, as on a FORTRAN 66 card reader, every blank column of
+// the card is a zero.
 #include "card_reader.hpp"
 
 #include <fmt/format.h>
@@ -35,16 +40,46 @@ CardReader::CardReader(std::istream& in, std::string deck_name, BlankMode blank_
 
 std::optional<std::string> CardReader::next_card() {
   std::string line;
-  // getline fails only when it extracts nothing at the end of the stream,
-  // so a final line without '\n' is still returned.
-  if (!std::getline(*in_, line)) return std::nullopt;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (card_images_) {
+    if (next_image_ >= images_.size()) return std::nullopt;
+    line = images_.substr(next_image_, card_columns);
+    next_image_ += card_columns;
+  } else if (after_return_) {
+    line = std::move(*after_return_);
+    after_return_.reset();
+  } else {
+    // getline fails only when it extracts nothing at the end of the stream,
+    // so a final line without '\n' is still returned.
+    if (!std::getline(*in_, line)) return std::nullopt;
+    if (!started_ && in_->eof() && !line.empty() && line.size() % card_columns == 0) {
+      // No '\n' in the whole deck and a multiple of 80 bytes: card images,
+      // as a card reader or an emulator's card-image file holds them. (One
+      // card of exactly 80 columns reads the same either way.)
+      started_ = true;
+      card_images_ = true;
+      images_ = std::move(line);
+      return next_card();
+    }
+  }
+  if (!card_images_) {
+    // gfortran 12 ends a record at a lone '\r' as at "\r\n" (measured:
+    // external_reads.tsv), so "1\r2\n" is two cards, as it reads them.
+    const std::size_t cr = line.find('\r');
+    if (cr != std::string::npos) {
+      if (cr + 1 < line.size()) after_return_ = line.substr(cr + 1);
+      line.resize(cr);
+    }
+  }
+  started_ = true;
   ++cards_read_;
+  if (observer_) observer_->card(cards_read_, line);
   return line;
 }
 
 ReadStatement::ReadStatement(CardReader& reader, const Format& format, std::string_view label)
-    : reader_(reader), cursor_(format), format_(format), label_(label) {}
+    : reader_(reader), cursor_(format), format_(format), label_(label) {
+  if (reader_.observer()) reader_.observer()->statement(label_, format_.text());
+}
 
 std::string ReadStatement::format_citation() const {
   if (label_.empty()) return "FORMAT " + format_.text();
@@ -118,31 +153,46 @@ void ReadStatement::bad_field(const char* what, const InputConversionError& erro
   const FieldLocation& at = last_field_;
   throw DeckError(reader_.deck_name(), at.card, at.first_column + error.column_in_field,
                   fmt::format("bad {} \"{}\" in columns {}-{} read as {} by {}: {}", what,
-                              trim_blanks(at.text), at.first_column, at.last_column,
+                              printable(trim_blanks(at.text)), at.first_column, at.last_column,
                               at.variable, format_citation(), error.message));
+}
+
+void ReadStatement::tell(const DataEdit& edit, FieldRead::Type type, double value) const {
+  if (!reader_.observer()) return;
+  FieldRead read{last_field_, edit, false, type, value};
+  const auto comma = static_cast<std::size_t>(last_field_.last_column);  // 0-based: after the field
+  read.ended_by_comma = last_field_.last_column < last_field_.first_column + edit.width - 1 &&
+                        comma < card_.size() && card_[comma] == ',';
+  reader_.observer()->field(read);
 }
 
 void ReadStatement::get(int& value, std::string_view variable) {
   DataEdit edit = next_edit('I', "INTEGER", variable);
   std::int64_t result = 0;
   InputConversionError error;
-  if (!convert_i(take_field(edit, variable), reader_.blank_mode(), result, error))
+  if (!convert_i(take_field(edit, variable), reader_.blank_mode(), result, error,
+                 FieldSource::external_record))
     bad_field("integer", error);
   value = static_cast<int>(result);  // convert_i keeps to the range of INTEGER
+  tell(edit, FieldRead::integer, value);
 }
 
 void ReadStatement::get(float& value, std::string_view variable) {
   DataEdit edit = next_edit('F', "REAL", variable);
   InputConversionError error;
-  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error))
+  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error,
+                 FieldSource::external_record))
     bad_field("real", error);
+  tell(edit, FieldRead::real, value);
 }
 
 void ReadStatement::get(double& value, std::string_view variable) {
   DataEdit edit = next_edit('F', "DOUBLE PRECISION", variable);
   InputConversionError error;
-  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error))
+  if (!convert_f(take_field(edit, variable), edit.digits, reader_.blank_mode(), value, error,
+                 FieldSource::external_record))
     bad_field("real", error);
+  tell(edit, FieldRead::double_precision, value);
 }
 
 void ReadStatement::end() {

@@ -13,8 +13,40 @@
 
 namespace solwave::fio {
 
-// Reads one card (one line of the deck) at a time, on demand, so that the
-// printout of earlier runs is complete before a bad card is met.
+// Where the last item of a READ came from: for messages and for the faults
+// a value causes later (IPRINT = 0 at the MOD).
+struct FieldLocation {
+  int card = 0;
+  int first_column = 0;  // 1-based
+  int last_column = 0;   // 1-based, inclusive
+  std::string text;      // the field as punched
+  std::string variable;  // the name it was read into
+};
+
+// One item a READ took from a card, for a listing of the deck.
+struct FieldRead {
+  FieldLocation where;
+  DataEdit edit;                // the Iw or Fw.d it was read with
+  bool ended_by_comma = false;  // a comma cut the field short
+  enum Type { integer, real, double_precision } type = integer;
+  double value = 0;             // the value stored, widened exactly to double
+};
+
+// Told of every card a CardReader hands out and of every item a READ takes
+// (solwave check lists a deck this way without running it).
+class ReadObserver {
+ public:
+  virtual ~ReadObserver() = default;
+  // A READ statement begins: its FORMAT's label (e.g. "1002") and text.
+  virtual void statement(std::string_view /*label*/, std::string_view /*format*/) {}
+  virtual void card(int /*number*/, const std::string& /*text*/) {}
+  virtual void field(const FieldRead& /*read*/) {}
+};
+
+// Reads one card at a time, on demand, so that the printout of earlier runs
+// is complete before a bad card is met. A card is a line, ended by "\n" or
+// "\r\n" or by the end of the deck; a deck with no "\n" at all whose size
+// is a multiple of 80 is a card-image file, a card every 80 bytes.
 class CardReader {
  public:
   CardReader(std::istream& in, std::string deck_name, BlankMode blank_mode);
@@ -24,22 +56,22 @@ class CardReader {
   int cards_read() const { return cards_read_; }  // number of the last card read
   const std::string& deck_name() const { return deck_name_; }
   BlankMode blank_mode() const { return blank_mode_; }
+  bool card_images() const { return card_images_; }  // the deck is 80-byte records
+
+  void set_observer(ReadObserver* observer) { observer_ = observer; }
+  ReadObserver* observer() const { return observer_; }
 
  private:
   std::istream* in_;
   std::string deck_name_;
   BlankMode blank_mode_;
   int cards_read_ = 0;
-};
-
-// Where the last item of a READ came from: for messages and for the faults
-// a value causes later (IPRINT = 0 at the MOD).
-struct FieldLocation {
-  int card = 0;
-  int first_column = 0;  // 1-based
-  int last_column = 0;   // 1-based, inclusive
-  std::string text;      // the field as punched
-  std::string variable;  // the name it was read into
+  bool started_ = false;      // the first line has been looked at
+  bool card_images_ = false;
+  std::string images_;        // a card-image deck, whole
+  std::size_t next_image_ = 0;
+  std::optional<std::string> after_return_;  // the rest of a line after a lone '\r'
+  ReadObserver* observer_ = nullptr;
 };
 
 // One READ statement: construct, get() each item of the list in order, then
@@ -62,6 +94,7 @@ class ReadStatement : private FormatContext {
   std::string_view take_field(const DataEdit& edit, std::string_view variable);
   DataEdit next_edit(char descriptor, const char* item, std::string_view variable);
   void fetch_card();
+  void tell(const DataEdit& edit, FieldRead::Type type, double value) const;
   [[noreturn]] void bad_field(const char* what, const InputConversionError& error) const;
   std::string format_citation() const;  // "FORMAT 1001 (16I5)"
 

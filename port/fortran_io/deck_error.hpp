@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace solwave::fio {
 
@@ -23,5 +24,10 @@ class DeckError : public std::runtime_error {
   int column_;
   std::string message_;
 };
+
+// Card text as a message may quote it: a byte that is not printable ASCII
+// (a NUL, a byte of a binary file) and the backslash as \xNN, so that the
+// message is one line that prints, and what() is not cut short at a NUL.
+std::string printable(std::string_view text);
 
 }  // namespace solwave::fio

@@ -13,7 +13,10 @@
 //   - no digits before the exponent read as zero ("e5" is 0, "-e5" is -0);
 //   - INF, INFINITY and NAN (any case, NAN with "(...)") are accepted;
 //   - an integer beyond the 32-bit default INTEGER is an error, and so is
-//     a sign without digits (but "-    " under BLANK='ZERO' is 0).
+//     a sign without digits (but "-    " under BLANK='ZERO' is 0);
+//   - from an external record (FieldSource, edit_input.hpp), a sign and
+//     then only blanks is a zero integer or exponent under BLANK='NULL',
+//     and a NUL byte ends an I field.
 // The value is then rounded once, from the decimal digits to the target
 // precision (std::from_chars is correctly rounded), never through double.
 #include "edit_input.hpp"
@@ -51,6 +54,15 @@ std::string describe(char c, const char* field_kind) {
 std::size_t skip_blanks(std::string_view field, std::size_t i) {
   while (i < field.size() && field[i] == ' ') ++i;
   return i;
+}
+
+// gfortran 12 on an external record, BLANK='NULL': after a sign at i - 1,
+// one blank or more and nothing else reads as no digits at all, not as an
+// error (external_reads.tsv: "-    " in I5 is 0, "1.5e+  " in F10.5 is 1.5).
+bool blanks_after_sign(std::string_view field, std::size_t i, BlankMode blank,
+                       FieldSource source) {
+  return source == FieldSource::external_record && blank == BlankMode::null &&
+         i < field.size() && skip_blanks(field, i) == field.size();
 }
 
 // A REAL field after its sign, as a decimal: digits * 10^exponent.
@@ -97,8 +109,8 @@ bool parse_special(std::string_view field, std::size_t i, BlankMode blank, Decim
   return true;
 }
 
-bool parse_real(std::string_view field, std::size_t i, int d, BlankMode blank, Decimal& out,
-                InputConversionError& error) {
+bool parse_real(std::string_view field, std::size_t i, int d, BlankMode blank,
+                FieldSource source, Decimal& out, InputConversionError& error) {
   bool point = false;
   bool has_exponent = false;
   int fraction_digits = 0;
@@ -132,9 +144,11 @@ bool parse_real(std::string_view field, std::size_t i, int d, BlankMode blank, D
     i = skip_blanks(field, i);
     if (i == field.size()) return fail(error, letter, "an exponent without digits");
     bool negative = field[i] == '-';
-    if (field[i] == '+' || field[i] == '-') ++i;
+    bool sign = field[i] == '+' || field[i] == '-';
+    if (sign) ++i;
     if (i == field.size()) return fail(error, i - 1, "an exponent without digits");
-    bool any_digit = false;
+    bool any_digit = sign && blanks_after_sign(field, i, blank, source);  // E+0
+    if (any_digit) i = field.size();
     for (; i < field.size(); ++i) {
       char c = field[i];
       if (c == ' ') {
@@ -176,8 +190,8 @@ Real to_real(const Decimal& decimal, bool negative) {
 }
 
 template <typename Real>
-bool convert_real(std::string_view field, int d, BlankMode blank, Real& value,
-                  InputConversionError& error) {
+bool convert_real(std::string_view field, int d, BlankMode blank, FieldSource source,
+                  Real& value, InputConversionError& error) {
   std::size_t i = skip_blanks(field, 0);
   bool negative = false;
   if (i < field.size() && (field[i] == '+' || field[i] == '-')) {
@@ -192,7 +206,7 @@ bool convert_real(std::string_view field, int d, BlankMode blank, Real& value,
   char first = lower(field[i]);
   bool ok = field.size() - i >= 3 && (first == 'i' || first == 'n')
                 ? parse_special(field, i, blank, decimal, error)
-                : parse_real(field, i, d, blank, decimal, error);
+                : parse_real(field, i, d, blank, source, decimal, error);
   if (ok) value = to_real<Real>(decimal, negative);
   return ok;
 }
@@ -201,8 +215,13 @@ bool convert_real(std::string_view field, int d, BlankMode blank, Real& value,
 }  // namespace detail
 
 bool convert_i(std::string_view field, BlankMode blank, std::int64_t& value,
-               InputConversionError& error) {
+               InputConversionError& error, FieldSource source) {
   using detail::fail;
+  // From an external record a NUL ends an I field, and a sign that only
+  // blanks and then a NUL follow is a zero (external_reads.tsv).
+  const std::size_t nul =
+      source == FieldSource::external_record ? field.find('\0') : std::string_view::npos;
+  field = field.substr(0, nul);
   std::size_t i = detail::skip_blanks(field, 0);
   if (i == field.size()) {
     value = 0;
@@ -211,6 +230,11 @@ bool convert_i(std::string_view field, BlankMode blank, std::int64_t& value,
   bool negative = field[i] == '-';
   std::size_t sign = i;
   if (field[i] == '+' || field[i] == '-') ++i;
+  if (detail::blanks_after_sign(field, i, blank, source) ||
+      (nul != std::string_view::npos && detail::skip_blanks(field, i) == field.size())) {
+    value = 0;
+    return true;
+  }
   // The READ targets are default INTEGER: 32 bits, as gfortran checks.
   const std::int64_t limit = std::int64_t{std::numeric_limits<std::int32_t>::max()} + negative;
   std::int64_t magnitude = 0;
@@ -232,13 +256,13 @@ bool convert_i(std::string_view field, BlankMode blank, std::int64_t& value,
 }
 
 bool convert_f(std::string_view field, int d, BlankMode blank, float& value,
-               InputConversionError& error) {
-  return detail::convert_real(field, d, blank, value, error);
+               InputConversionError& error, FieldSource source) {
+  return detail::convert_real(field, d, blank, source, value, error);
 }
 
 bool convert_f(std::string_view field, int d, BlankMode blank, double& value,
-               InputConversionError& error) {
-  return detail::convert_real(field, d, blank, value, error);
+               InputConversionError& error, FieldSource source) {
+  return detail::convert_real(field, d, blank, source, value, error);
 }
 
 }  // namespace solwave::fio

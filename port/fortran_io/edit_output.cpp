@@ -1,10 +1,16 @@
 // Output editing, X3.9-1978 13.5.9: Iw and Fw.d, right-justified in w
 // columns, w asterisks when the item does not fit.
 //
-// Fw.d rounds the exact binary value to d decimals, ties to even. fmt's
-// "{:.{}f}" does exactly that (checked on 0.5, 1.5, 2.5 at .0 and on
-// 0.015625 at .5, and by output.tsv: thousands of values against both
-// runtimes). A float widens to double exactly, so one path serves both.
+// Fw.d rounds the exact binary value to d decimals, ties to even. Two paths
+// do that and print the same text:
+//   exact     exact_fixed.hpp, by integer arithmetic, whenever w + d <= 19
+//             (every FORMAT of the program): the printout's hot path;
+//   general   fmt's "{:.{}f}", which rounds the same way (checked on 0.5,
+//             1.5, 2.5 at .0 and on 0.015625 at .5, and by output.tsv:
+//             thousands of values against both runtimes), for any w and d.
+//             A float widens to double exactly, so one path serves both.
+// tests/fortran_io/edit_f_exact_test.cpp and bench/exhaustive_f_edit check
+// that the two agree.
 //
 // What the two runtimes do differently, as measured (output.tsv):
 //   optional zero   gfortran prints the "0" of "0.50000" when the field has
@@ -20,11 +26,15 @@
 //                   "Inf"/"-Inf" when w >= 3/4; libf2c "inf", "-inf".
 #include "edit_output.hpp"
 
+#include "exact_fixed.hpp"
+
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <string_view>
 
 namespace solwave::fio {
@@ -67,22 +77,24 @@ constexpr std::array<double, 23> powers_of_ten = {
     1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-void edit_fixed(std::string& record, double value, int w, int d, Dialect dialect) {
-  if (!std::isfinite(value)) {
-    put_nonfinite(record, value, w, dialect);
-    return;
-  }
+// Finite values only: the digits by fmt, then the field.
+void edit_fixed_digits(std::string& record, double value, int w, int d, Dialect dialect) {
   bool negative = std::signbit(value);
   double magnitude = std::fabs(value);
-  // At least w digits before the point can never fit in w columns; saves
-  // formatting 1e38 to 39 digits only to throw them away.
-  if (w < static_cast<int>(powers_of_ten.size()) && magnitude >= powers_of_ten[w]) {
-    put_stars(record, w);
-    return;
-  }
   // The digits, without sign: "123.45000", "0.50000", "0" (d = 0).
   fmt::basic_memory_buffer<char, 128> digits;
   fmt::format_to(std::back_inserter(digits), "{:.{}f}", magnitude, d);
+  // fmt 9 stops short of a precision beyond about 770 digits (F10.4315 in
+  // a FORMAT: found by fuzz/format_fuzzer); the digits it leaves out are
+  // zeros, as printf's "%.*f" shows for every magnitude, so put them back.
+  const auto point = std::find(digits.begin(), digits.end(), '.');
+  if (d > 0 && point != digits.end()) {
+    const auto have = static_cast<std::size_t>(digits.end() - point) - 1;
+    if (have < static_cast<std::size_t>(d)) {
+      const std::string zeros(static_cast<std::size_t>(d) - have, '0');
+      digits.append(zeros.data(), zeros.data() + zeros.size());
+    }
+  }
   std::string_view body(digits.data(), digits.size());
   std::string_view integer_part = body.substr(0, d > 0 ? body.size() - d - 1 : body.size());
   std::string_view fraction = d > 0 ? body.substr(body.size() - d) : std::string_view();
@@ -111,7 +123,66 @@ void edit_fixed(std::string& record, double value, int w, int d, Dialect dialect
   record.append(fraction);
 }
 
+// Fw.d of an item the exact path does not serve: non-finite, too wide, or
+// w + d > 19.
+void edit_fixed_general(std::string& record, double value, int w, int d, Dialect dialect) {
+  if (!std::isfinite(value)) {
+    put_nonfinite(record, value, w, dialect);
+    return;
+  }
+  // At least w digits before the point can never fit in w columns; saves
+  // formatting 1e38 to 39 digits only to throw them away.
+  if (w < static_cast<int>(powers_of_ten.size()) && std::fabs(value) >= powers_of_ten[w]) {
+    put_stars(record, w);
+    return;
+  }
+  edit_fixed_digits(record, value, w, d, dialect);
+}
+
+// Whether the exact path serves the item: finite (NaN compares false) and
+// |value| < 10^w, which is exact as 10^w is a double for w <= 22 and a
+// float widens exactly; and w + d <= 19.
+template <class Real>
+bool exact_path_serves(Real value, int w, int d) {
+  return w + d <= exact_fixed_max_digits &&
+         std::fabs(static_cast<double>(value)) < powers_of_ten[w];
+}
+
+template <class Real>
+void edit_fixed(std::string& record, Real value, int w, int d, Dialect dialect) {
+  if (exact_path_serves(value, w, d))
+    edit_fixed_exact(record, value, w, d, dialect);
+  else
+    edit_fixed_general(record, static_cast<double>(value), w, d, dialect);
+}
+
+template <class Real>
+void write_fixed(char* out, Real value, int w, int d, Dialect dialect) {
+  if (exact_path_serves(value, w, d)) {
+    write_fixed_exact(out, value, w, d, dialect);
+    return;
+  }
+  std::string field;
+  edit_fixed_general(field, static_cast<double>(value), w, d, dialect);
+  std::memcpy(out, field.data(), field.size());
+}
+
 }  // namespace
+
+void edit_f_general(std::string& record, double value, int w, int d, Dialect dialect) {
+  edit_fixed_general(record, value, w, d, dialect);
+}
+
+static_assert(write_f_room >= exact_fixed_room);
+
+void write_f(char* out, float value, int w, int d, Dialect dialect) {
+  write_fixed(out, value, w, d, dialect);
+}
+
+void write_f(char* out, double value, int w, int d, Dialect dialect) {
+  write_fixed(out, value, w, d, dialect);
+}
+
 }  // namespace detail
 
 void edit_i(std::string& record, std::int64_t value, int w) {
@@ -121,7 +192,7 @@ void edit_i(std::string& record, std::int64_t value, int w) {
 }
 
 void edit_f(std::string& record, float value, int w, int d, Dialect dialect) {
-  detail::edit_fixed(record, static_cast<double>(value), w, d, dialect);
+  detail::edit_fixed(record, value, w, d, dialect);
 }
 
 void edit_f(std::string& record, double value, int w, int d, Dialect dialect) {

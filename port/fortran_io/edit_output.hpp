@@ -20,4 +20,17 @@ void edit_i(std::string& record, std::int64_t value, int w);
 void edit_f(std::string& record, float value, int w, int d, Dialect dialect);
 void edit_f(std::string& record, double value, int w, int d, Dialect dialect);
 
+namespace detail {
+// Fw.d by fmt alone, without the exact path edit_f takes when w + d <= 19
+// (exact_fixed.hpp): the reference the exact path is checked against.
+void edit_f_general(std::string& record, double value, int w, int d, Dialect dialect);
+
+// What edit_f appends, written instead at out, which must have room for
+// max(w, write_f_room) characters (those after the w of the field may be
+// clobbered): for PrintStatement, which builds its records in place.
+inline constexpr int write_f_room = 32;
+void write_f(char* out, float value, int w, int d, Dialect dialect);
+void write_f(char* out, double value, int w, int d, Dialect dialect);
+}  // namespace detail
+
 }  // namespace solwave::fio

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -18,7 +19,9 @@
 namespace solwave::fio {
 
 namespace {
-// Records are passed to the FILE* in blocks of about this size.
+// Records are passed to the FILE* in blocks of about this size: 1600
+// writes for the 100 MB of a long printout (bench/compare: a larger block
+// gains nothing measurable).
 constexpr std::size_t flush_threshold = 1 << 16;
 }  // namespace
 
@@ -42,12 +45,10 @@ void Printer::write_record(std::string_view record) {
 
 void Printer::flush() {
   if (!out_) return;  // the printout stays in buffer_ for text()
-  std::string pending;
-  pending.swap(buffer_);  // written or lost: never written twice
-  buffer_.reserve(flush_threshold + 256);
   errno = 0;
-  bool ok = std::fwrite(pending.data(), 1, pending.size(), out_) == pending.size();
+  bool ok = std::fwrite(buffer_.data(), 1, buffer_.size(), out_) == buffer_.size();
   ok = std::fflush(out_) == 0 && ok;
+  buffer_.clear();  // written or lost: never written twice; the capacity stays
   if (!ok) {
     int code = errno;
     std::clearerr(out_);
@@ -58,22 +59,33 @@ void Printer::flush() {
 
 PrintStatement::PrintStatement(Printer& printer, const Format& format)
     : printer_(printer), cursor_(format) {
-  record_.reserve(136);  // a line printer's width; no growth per item
+  // A line printer's width and an edit's room: no growth per item.
+  record_.resize(136 + detail::write_f_room);
+}
+
+char* PrintStatement::room_at_position(std::size_t n) {
+  // X3.9-1978 13.5.3: position_ may lie past the end after nX; the gap is
+  // blank. It never lies before the end (no T edits here).
+  const std::size_t needed = position_ + n;
+  if (needed > record_.size()) record_.resize(std::max(needed, 2 * record_.size()));
+  if (position_ > length_) {
+    std::memset(record_.data() + length_, ' ', position_ - length_);
+    length_ = position_;
+  }
+  return record_.data() + length_;
 }
 
 void PrintStatement::literal(std::string_view text) {
-  // X3.9-1978 13.5.3: position_ may lie past the end after nX; the gap is
-  // blank. It never lies before the end (no T edits here).
-  if (position_ > record_.size()) record_.resize(position_, ' ');
-  record_.append(text);
-  position_ = record_.size();
+  std::memcpy(room_at_position(text.size()), text.data(), text.size());
+  length_ += text.size();
+  position_ = length_;
 }
 
 void PrintStatement::skip(int n) { position_ += static_cast<std::size_t>(n); }
 
 void PrintStatement::next_record() {
-  printer_.write_record(record_);
-  record_.clear();
+  printer_.write_record(std::string_view(record_.data(), length_));
+  length_ = 0;
   position_ = 0;
 }
 
@@ -89,25 +101,29 @@ namespace {
 void PrintStatement::put(int value) {
   DataEdit edit = cursor_.next_data_edit(*this);
   if (edit.descriptor != 'I') wrong_type(edit, "an INTEGER");
-  if (position_ > record_.size()) record_.resize(position_, ' ');
-  edit_i(record_, value, edit.width);
-  position_ = record_.size();
+  scratch_.clear();
+  edit_i(scratch_, value, edit.width);
+  literal(scratch_);
 }
 
 void PrintStatement::put(float value) {
   DataEdit edit = cursor_.next_data_edit(*this);
   if (edit.descriptor != 'F') wrong_type(edit, "a REAL");
-  if (position_ > record_.size()) record_.resize(position_, ' ');
-  edit_f(record_, value, edit.width, edit.digits, printer_.dialect());
-  position_ = record_.size();
+  const std::size_t w = static_cast<std::size_t>(edit.width);
+  char* field = room_at_position(std::max<std::size_t>(w, detail::write_f_room));
+  detail::write_f(field, value, edit.width, edit.digits, printer_.dialect());
+  length_ += w;
+  position_ = length_;
 }
 
 void PrintStatement::put(double value) {
   DataEdit edit = cursor_.next_data_edit(*this);
   if (edit.descriptor != 'F') wrong_type(edit, "a DOUBLE PRECISION");
-  if (position_ > record_.size()) record_.resize(position_, ' ');
-  edit_f(record_, value, edit.width, edit.digits, printer_.dialect());
-  position_ = record_.size();
+  const std::size_t w = static_cast<std::size_t>(edit.width);
+  char* field = room_at_position(std::max<std::size_t>(w, detail::write_f_room));
+  detail::write_f(field, value, edit.width, edit.digits, printer_.dialect());
+  length_ += w;
+  position_ = length_;
 }
 
 void PrintStatement::end() {

@@ -52,11 +52,19 @@ class PrintStatement : private FormatContext {
   void literal(std::string_view text) override;
   void skip(int n) override;
   void next_record() override;
+  // Extends the record to position_ (blanks in the gap an nX leaves) and
+  // makes room for n characters there; returns where they go.
+  char* room_at_position(std::size_t n);
 
   Printer& printer_;
   FormatCursor cursor_;
+  // The record is built in place: record_[0, length_) is what it holds so
+  // far; record_ is kept longer, so that an edit can write its whole field
+  // (and a little past it) without a check per character.
   std::string record_;
+  std::size_t length_ = 0;
   std::size_t position_ = 0;  // column where the next character goes (0-based)
+  std::string scratch_;       // for Iw
   bool ended_ = false;
 };
 

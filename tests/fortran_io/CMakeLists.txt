@@ -4,3 +4,5 @@
 foreach(unit deck_error format edit_output edit_input printer card_reader)
   add_solwave_test(fio_${unit}_test SOURCES ${unit}_test.cpp LIBS solwave_fio)
 endforeach()
+# The exact path of Fw.d against the general one (edit_f_exact_test.cpp).
+add_solwave_test(fio_edit_f_exact_test SOURCES edit_f_exact_test.cpp LIBS solwave_fio)
