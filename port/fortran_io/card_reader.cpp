@@ -82,8 +82,8 @@ ReadStatement::ReadStatement(CardReader& reader, const Format& format, std::stri
 }
 
 std::string ReadStatement::format_citation() const {
-  if (label_.empty()) return "FORMAT " + format_.text();
-  return fmt::format("FORMAT {} {}", label_, format_.text());
+  if (label_.empty()) return "FORMAT " + printable(format_.text());
+  return fmt::format("FORMAT {} {}", label_, printable(format_.text()));
 }
 
 void ReadStatement::fetch_card() {
@@ -95,7 +95,7 @@ void ReadStatement::fetch_card() {
     std::string label = label_.empty() ? std::string() : " " + label_;
     throw DeckError(reader_.deck_name(), reader_.cards_read() + 1, 1,
                     fmt::format("end of deck: READ{} needs {}; FORMAT{} is {}", label, needs,
-                                label, format_.text()));
+                                label, printable(format_.text())));
   }
   card_ = std::move(*card);
   if (reader_.blank_mode() == BlankMode::zero && card_.size() < card_columns)

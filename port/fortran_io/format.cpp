@@ -7,6 +7,8 @@
 // literals are insignificant (X3.9-1978 3.1.6), letters are case-blind.
 #include "format.hpp"
 
+#include "deck_error.hpp"  // printable(): a FORMAT may hold a NUL
+
 #include <fmt/format.h>
 
 #include <cctype>
@@ -16,7 +18,7 @@ namespace solwave::fio {
 
 FormatError::FormatError(std::string message, std::size_t offset, std::string text)
     : std::runtime_error(
-          fmt::format("bad FORMAT {}: {} at offset {}", text, message, offset)),
+          fmt::format("bad FORMAT {}: {} at offset {}", printable(text), message, offset)),
       offset_(offset) {}
 
 namespace detail {
@@ -175,7 +177,7 @@ class FormatLexer {
       case '"':
         fail("a repeat count before a literal", offset);
       default:
-        fail(fmt::format("unknown edit descriptor '{}'", text_[at]), at);
+        fail(fmt::format("unknown edit descriptor '{}'", printable(text_.substr(at, 1))), at);
     }
   }
 
@@ -236,7 +238,7 @@ bool FormatCursor::walk(FormatContext& context, bool finishing) {
         // and the format reverts. A group reverted to that holds no data
         // edit would loop for ever.
         if (reverted)
-          throw std::logic_error("FORMAT " + format_->text() +
+          throw std::logic_error("FORMAT " + printable(format_->text()) +
                                  " reverts to a group without a data edit descriptor");
         reverted = true;
         context.next_record();
@@ -270,7 +272,7 @@ DataEdit FormatCursor::next_data_edit(FormatContext& context) {
     return tokens[position_ - 1].edit;
   }
   if (!format_->has_data_edit())
-    throw std::logic_error("FORMAT " + format_->text() +
+    throw std::logic_error("FORMAT " + printable(format_->text()) +
                            " has no data edit descriptor for the items of the list");
   walk(context, false);
   const Format::Token& token = tokens[position_++];
