@@ -7,11 +7,13 @@
 //                      [--threads T] [--output FILE]
 //
 // Prints one line of key=value pairs: the time of the whole run and of the
-// steps alone, particle-steps per second, the memory traffic that rate
+// steps alone (wall, and the CPU time of all threads in them, which another
+// job on the machine does not inflate as much), particle-steps per second, the memory traffic that rate
 // implies (what a step must read and write per particle, counted as STREAM
 // counts: each array once, no write-allocate), the peak resident memory,
 // and a hash of the final state, the same for every thread count.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <chrono>
 #include <cstdint>
@@ -81,9 +83,14 @@ class StepClock : public solwave::core::Observer<Real> {
   explicit StepClock(bool at_start) : at_start_(at_start) {}
   void observe(const solwave::core::Run<Real>&, const solwave::core::StringState<Real>& state)
       override {
-    if ((state.timestep == 0) == at_start_) when = Clock::now();
+    if ((state.timestep == 0) != at_start_) return;
+    when = Clock::now();
+    timespec cpu{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
+    cpu_seconds = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
   }
   Clock::time_point when;
+  double cpu_seconds = 0;
 
  private:
   bool at_start_;
@@ -140,9 +147,10 @@ int run(const Options& options) {
   const double bytes_per_particle = 6.0 * sizeof(Real);
   std::printf(
       "particles=%ld steps=%ld precision=%s threads=%d total_s=%.4f step_s=%.4f "
-      "particle_steps_per_s=%.4g traffic_GBps=%.3f peak_rss_MiB=%.1f state_hash=%016llx\n",
+      "step_cpu_s=%.4f particle_steps_per_s=%.4g traffic_GBps=%.3f peak_rss_MiB=%.1f "
+      "state_hash=%016llx\n",
       options.particles, options.steps, sizeof(Real) == 8 ? "double" : "single", options.threads,
-      total, step_seconds, rate, rate * bytes_per_particle / 1e9,
+      total, step_seconds, steps_end.cpu_seconds - steps_begin.cpu_seconds, rate, rate * bytes_per_particle / 1e9,
       static_cast<double>(usage_now.ru_maxrss) / 1024.0,
       static_cast<unsigned long long>(state_hash(state)));
   return 0;
