@@ -1,14 +1,18 @@
 // The stepper's fast paths change no number: a step of the fused loop
 // (blocks of pulls, positions into a second array; AVX2 where the
 // processor has it) is bit for bit the step of eqs. (2.2)-(2.3) as written
-// (all accelerations first, then the update, in SSE2), and a long string
+// (all accelerations first, then the update, in SSE2), NaNs included
+// except for the sign of law 2's (see first_difference); and a long string
 // stepped on several threads is bit for bit the string stepped on one, for
 // both tension formulas and both precisions, NaNs and their signs
-// included. No timing here: bench/ measures.
+// included (the same loop on every thread). No timing here: bench/
+// measures.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/simulate.hpp"
@@ -34,18 +38,36 @@ struct WholeStringModel {
   }
 };
 
+// "" when a and b hold the same bits, else where they first differ. With
+// any_nan, a NaN matches any NaN: for a tension formula that can make NaNs
+// of either sign (law 2, loops.hpp), which of two NaNs an operation returns
+// depends on the order the compiler gives its operands, and two different
+// loops (the fused and the plain) may be given different orders, as under
+// the sanitizers. Which sign the printout shows is checked where it counts,
+// against libf2c: tests/golden and tests/crosscheck.
 template <class Real>
-bool same_bits(const std::vector<Real>& a, const std::vector<Real>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+std::string first_difference(const std::vector<Real>& a, const std::vector<Real>& b,
+                             bool any_nan = false) {
+  if (a.size() != b.size()) return "sizes differ";
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(Real)) != 0 &&
+        !(any_nan && std::isnan(a[i]) && std::isnan(b[i])))
+      return "[" + std::to_string(i) + "]: " + std::to_string(a[i]) + " vs " +
+             std::to_string(b[i]) + (std::signbit(a[i]) != std::signbit(b[i]) ? " (signs)" : "");
+  return "";
 }
 
 template <class Real>
-::testing::AssertionResult same_state(const StringState<Real>& a, const StringState<Real>& b) {
+::testing::AssertionResult same_state(const StringState<Real>& a, const StringState<Real>& b,
+                                      bool any_nan = false) {
   if (a.timestep != b.timestep) return ::testing::AssertionFailure() << "timestep";
-  if (!same_bits(a.position, b.position)) return ::testing::AssertionFailure() << "position";
-  if (!same_bits(a.velocity, b.velocity)) return ::testing::AssertionFailure() << "velocity";
-  if (!same_bits(a.previous_acceleration, b.previous_acceleration))
-    return ::testing::AssertionFailure() << "previous acceleration";
+  const std::pair<const char*, std::string> arrays[] = {
+      {"position", first_difference(a.position, b.position, any_nan)},
+      {"velocity", first_difference(a.velocity, b.velocity, any_nan)},
+      {"previous acceleration",
+       first_difference(a.previous_acceleration, b.previous_acceleration, any_nan)}};
+  for (const auto& [name, difference] : arrays)
+    if (!difference.empty()) return ::testing::AssertionFailure() << name << difference;
   return ::testing::AssertionSuccess();
 }
 
@@ -84,11 +106,14 @@ long expect_fused_is_plain(const Run<Real>& run, Tension tension) {
   WholeStringModel<StringModel<Real, Tension>> whole{plain_model};
   StringState<Real> fused = initial_state(run), plain = initial_state(run);
   ExplicitStepper<Real> fused_stepper(run.timestep), plain_stepper(run.timestep);
+  const bool any_nan = !Tension::one_nan;
   for (long k = 0; k < run.timesteps; ++k) {
     fused_stepper.do_step(fused_model, fused);
     plain_stepper.do_step(whole, plain);
-    EXPECT_TRUE(same_state(fused, plain)) << "after step " << k + 1;
-    if (!same_state(fused, plain)) break;
+    EXPECT_TRUE(same_state(fused, plain, any_nan))
+        << "after step " << k + 1 << ", " << (sizeof(Real) == 4 ? "float" : "double")
+        << ", law " << run.tension_formula;
+    if (!same_state(fused, plain, any_nan)) break;
   }
   return nans(fused);
 }
