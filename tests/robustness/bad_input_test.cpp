@@ -200,6 +200,27 @@ TEST(BadInput, ValuesOutsideTheProgramsArrays) {
   }
 }
 
+// Found by the cross-checks: JV2 < 1 stops where the program would store
+// V(JV2,2), after the first velocity READ has taken its cards, so a deck
+// that ends before them ends at that READ, in both engines, as in gfortran.
+TEST(BadInput, Jv2BelowOneAfterTheFirstVelocityRead) {
+  const std::vector<std::string> cut = {kCards[0], kCards[1], kCards[2], "    1    3    0"};
+  expect_error(deck_of(cut, cut.size()),
+               "deck:5:1: error: end of deck: READ 1004 needs a card for V(2,2); FORMAT 1004 is "
+               "(16F5.0)",
+               5);
+}
+
+// Found by the broken-deck cross-check: a NUL in a field the literal
+// engine quotes cut its message short (what() ends at a NUL).
+TEST(BadInput, ANulInAQuotedFieldIsShownAsText) {
+  const EngineOutcome o =
+      run_in_process(Engine::literal, deck_with(3, "      .001        0.    1    3\0   0"s));
+  EXPECT_EQ(o.message,
+            "deck:3:31: error: IPRINT read from columns 31-35 (\"\\x00   0\"): IPRINT = 0: "
+            "MOD(K,IPRINT) divides by zero at timestep 1 (the 1972 program dies here)");
+}
+
 // IPRINT = 0: the gfortran build dies of SIGFPE in MOD(K,0) after the first
 // step and loses its buffered printout; solwave stops at the IPRINT field
 // with everything the program had printed: the header and TIMESTEP 0.
