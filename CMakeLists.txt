@@ -20,14 +20,14 @@ add_subdirectory(port)
 # The command comes last: it links every engine the libraries above define.
 add_subdirectory(port/cli)
 
-# Benchmarks (bench/), when Google Benchmark is installed; nothing else
-# depends on them.
+# Benchmarks (bench/): built with everything when Google Benchmark is
+# installed; without it only on demand (bench/compare asks for the tools it
+# runs). Nothing else depends on them.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
-else()
-  message(STATUS "Google Benchmark missing (libbenchmark-dev): bench/ is not built")
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark missing (libbenchmark-dev): bench/ is built only on demand")
 endif()
+add_subdirectory(bench)
 
 # Fuzz targets (fuzz/): a library the robustness tests use; with
 # SOLWAVE_FUZZ (the "fuzz" preset, clang++) also the libFuzzer executables.

@@ -6,16 +6,24 @@
 #   bench_stream_copy         the memory bandwidth bound for the above
 #   bench_exhaustive_f_edit   all 2^32 floats, exact path against general
 # bench/compare runs them and times solwave against gfortran -O2.
-add_executable(bench_micro micro_benchmarks.cpp)
-target_link_libraries(bench_micro PRIVATE solwave_core solwave_fio benchmark::benchmark)
-# As the core is built: sqrt without errno, so that it vectorises.
-target_compile_options(bench_micro PRIVATE -fno-math-errno)
+# Without Google Benchmark the default build leaves bench/ out; the tools
+# that need no library can still be built by name (bench/compare does).
+find_package(Threads REQUIRED)
+if(benchmark_FOUND)
+  set(bench_all "")
+  add_executable(bench_micro micro_benchmarks.cpp)
+  target_link_libraries(bench_micro PRIVATE solwave_core solwave_fio benchmark::benchmark)
+  # As the core is built: sqrt without errno, so that it vectorises.
+  target_compile_options(bench_micro PRIVATE -fno-math-errno)
+else()
+  set(bench_all EXCLUDE_FROM_ALL)
+endif()
 
-add_executable(bench_large_string large_string.cpp)
+add_executable(bench_large_string ${bench_all} large_string.cpp)
 target_link_libraries(bench_large_string PRIVATE solwave_core)
 
-add_executable(bench_stream_copy stream_copy.cpp)
+add_executable(bench_stream_copy ${bench_all} stream_copy.cpp)
 target_link_libraries(bench_stream_copy PRIVATE Threads::Threads)
 
-add_executable(bench_exhaustive_f_edit exhaustive_f_edit.cpp)
+add_executable(bench_exhaustive_f_edit ${bench_all} exhaustive_f_edit.cpp)
 target_link_libraries(bench_exhaustive_f_edit PRIVATE solwave_fio Threads::Threads)
