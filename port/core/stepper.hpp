@@ -124,16 +124,22 @@ class ExplicitStepper {
     ++state.timestep;
   }
 
-  // step_particles, or its copy compiled for AVX2 when the loops are
-  // vectorised and the processor has it (loops.hpp).
+  // step_particles, or its copy compiled for AVX-512 or AVX2 when the loops
+  // are vectorised and the processor has it (loops.hpp).
   template <bool vectorise, class Dynamics>
   static void step_range(const Dynamics& model, const Arrays& arrays, Real* pulls,
                          std::size_t lo, std::size_t hi, Real dt, Real dt2) {
 #if defined(__x86_64__) && defined(__GNUC__)
     if constexpr (vectorise) {
-      if (avx2_available()) {
-        step_particles_avx2<Dynamics>(model, arrays, pulls, lo, hi, dt, dt2);
-        return;
+      switch (vector_isa()) {
+        case VectorIsa::avx512:
+          step_particles_avx512<Dynamics>(model, arrays, pulls, lo, hi, dt, dt2);
+          return;
+        case VectorIsa::avx2:
+          step_particles_avx2<Dynamics>(model, arrays, pulls, lo, hi, dt, dt2);
+          return;
+        case VectorIsa::sse2:
+          break;
       }
     }
 #endif
@@ -142,9 +148,17 @@ class ExplicitStepper {
 
 #if defined(__x86_64__) && defined(__GNUC__)
   // flatten: everything step_particles calls is inlined here, and so
-  // compiled for AVX2 too.
+  // compiled for the wider set too.
   template <class Dynamics>
   [[gnu::target("avx2"), gnu::flatten]] static void step_particles_avx2(
+      const Dynamics& model, const Arrays& arrays, Real* pulls, std::size_t lo, std::size_t hi,
+      Real dt, Real dt2) {
+    step_particles<true>(model, arrays, pulls, lo, hi, dt, dt2);
+  }
+  // AVX-512F alone: 512-bit add, multiply, divide and sqrt are all the
+  // loops use.
+  template <class Dynamics>
+  [[gnu::target("avx512f"), gnu::flatten]] static void step_particles_avx512(
       const Dynamics& model, const Arrays& arrays, Real* pulls, std::size_t lo, std::size_t hi,
       Real dt, Real dt2) {
     step_particles<true>(model, arrays, pulls, lo, hi, dt, dt2);

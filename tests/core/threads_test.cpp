@@ -1,7 +1,8 @@
 // The stepper's fast paths change no number: a step of the fused loop
-// (blocks of pulls, positions into a second array; AVX2 where the
-// processor has it) is bit for bit the step of eqs. (2.2)-(2.3) as written
-// (all accelerations first, then the update, in SSE2), NaNs included
+// (blocks of pulls, positions into a second array; in SSE2, and in AVX2 and
+// AVX-512 where the processor has them, each in turn) is bit for bit the
+// step of eqs. (2.2)-(2.3) as written (all accelerations first, then the
+// update, in SSE2), NaNs included
 // except for the sign of law 2's (see first_difference); and a long string
 // stepped on several threads is bit for bit the string stepped on one, for
 // both tension formulas and both precisions, NaNs and their signs
@@ -118,7 +119,23 @@ long expect_fused_is_plain(const Run<Real>& run, Tension tension) {
   return nans(fused);
 }
 
+// Runs body once for each copy of the vectorised loops this processor
+// runs (loops.hpp), the loops limited to it, and lifts the limit after.
+template <class Body>
+void for_each_vector_isa(Body body) {
+  for (VectorIsa isa : {VectorIsa::sse2, VectorIsa::avx2, VectorIsa::avx512}) {
+    if (static_cast<int>(isa) > static_cast<int>(widest_vector_isa())) break;
+    limit_vector_isa(isa);
+    ASSERT_EQ(vector_isa(), isa);
+    SCOPED_TRACE(vector_isa_name(isa));
+    body();
+  }
+  limit_vector_isa(VectorIsa::avx512);
+  EXPECT_EQ(vector_isa(), widest_vector_isa());
+}
+
 TEST(FusedStep, IsThePlainStepBitForBit) {
+  for_each_vector_isa([] {
   // Stable runs, and runs that blow up to Inf and NaN (dt too long).
   for (double dt : {0.0005, 0.004}) {
     const bool to_nan = dt > 0.001;
@@ -134,13 +151,21 @@ TEST(FusedStep, IsThePlainStepBitForBit) {
     expect_fused_is_plain(long_run<double>(1501, 2, 0.1, dt, 300),
                           SlopeTension<double>(10.0, 0.1, 0.02));
   }
+  });
 }
 
 TEST(FusedStep, ShortStringsAndTheEdgesOfBlocks) {
-  // 512 free particles make one block of the fused loop; 513 two.
-  for (int n : {14, 17, 513, 514, 515, 1025, 1026, 1027})
-    expect_fused_is_plain(long_run<float>(n, 1, 0.02f, 0.001f, 20),
-                          LengthTension<float>(10.0f, 0.02f, 0.02f));
+  // 512 free particles make one block of the fused loop; 513 two. Lengths
+  // that leave every remainder of a vector of 4, 8 and 16 floats.
+  for_each_vector_isa([] {
+    for (int n : {14, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 513,
+                  514, 515, 1025, 1026, 1027})
+      expect_fused_is_plain(long_run<float>(n, 1, 0.02f, 0.001f, 20),
+                            LengthTension<float>(10.0f, 0.02f, 0.02f));
+    for (int n : {14, 15, 16, 17, 18, 19, 20, 21, 22})
+      expect_fused_is_plain(long_run<double>(n, 1, 0.02, 0.001, 20),
+                            LengthTension<double>(10.0, 0.02, 0.02));
+  });
   for (int n : {0, 1, 2, 3}) {  // at most one free particle
     core::Run<float> run = long_run<float>(14, 1, 0.02f, 0.001f, 3);
     run.particles = n;
