@@ -4,7 +4,11 @@
 // TIMESTEP 0 and of the last timestep only (IPRINT = KMAX).
 //
 //   bench_large_string [--particles N] [--steps K] [--precision single|double]
-//                      [--threads T] [--output FILE]
+//                      [--threads T] [--vector sse2|avx2|avx512]
+//                      [--output FILE]
+//
+// --vector caps the copy of the stepper's loops (core/loops.hpp) at that
+// instruction set; the widest the processor runs by default.
 //
 // Prints one line of key=value pairs: the time of the whole run and of the
 // steps alone (wall, and the CPU time of all threads in them, which another
@@ -23,6 +27,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/loops.hpp"
 #include "core/observer.hpp"
 #include "core/printout.hpp"
 #include "core/simulate.hpp"
@@ -38,12 +43,14 @@ struct Options {
   bool double_precision = true;
   int threads = 1;
   std::string output = "/dev/null";
+  solwave::core::VectorIsa vector = solwave::core::widest_vector_isa();
 };
 
 [[noreturn]] void usage(const char* message) {
   std::fprintf(stderr,
                "bench_large_string: %s\nusage: bench_large_string [--particles N] [--steps K] "
-               "[--precision single|double] [--threads T] [--output FILE]\n",
+               "[--precision single|double] [--threads T] [--vector sse2|avx2|avx512] "
+               "[--output FILE]\n",
                message);
   std::exit(2);
 }
@@ -60,7 +67,19 @@ Options parse(int argc, char** argv) {
       options.steps = std::atol(value);
     else if (arg == "--threads")
       options.threads = std::atoi(value);
-    else if (arg == "--output")
+    else if (arg == "--vector") {
+      using solwave::core::VectorIsa;
+      bool known = false;
+      for (VectorIsa isa : {VectorIsa::sse2, VectorIsa::avx2, VectorIsa::avx512})
+        if (std::string_view(value) == solwave::core::vector_isa_name(isa)) {
+          options.vector = isa;
+          known = true;
+        }
+      if (!known) usage("--vector takes sse2, avx2 or avx512");
+      if (static_cast<int>(options.vector) >
+          static_cast<int>(solwave::core::widest_vector_isa()))
+        usage("this processor does not run that --vector");
+    } else if (arg == "--output")
       options.output = value;
     else if (arg == "--precision" && std::string_view(value) == "single")
       options.double_precision = false;
@@ -123,6 +142,7 @@ int run(const Options& options) {
     run.initial_velocity[static_cast<std::size_t>(options.particles - 1 - i)] = Real(70 - 10 * i);
   }
 
+  core::limit_vector_isa(options.vector);
   std::FILE* out = std::fopen(options.output.c_str(), "w");
   if (!out) usage("cannot open the output");
   const Clock::time_point start = Clock::now();
@@ -146,10 +166,11 @@ int run(const Options& options) {
   // Per particle and step: read y, v and a_{k-1}; write y_{k+1}, v and a_k.
   const double bytes_per_particle = 6.0 * sizeof(Real);
   std::printf(
-      "particles=%ld steps=%ld precision=%s threads=%d total_s=%.4f step_s=%.4f "
+      "particles=%ld steps=%ld precision=%s threads=%d vector=%s total_s=%.4f step_s=%.4f "
       "step_cpu_s=%.4f particle_steps_per_s=%.4g traffic_GBps=%.3f peak_rss_MiB=%.1f "
       "state_hash=%016llx\n",
       options.particles, options.steps, sizeof(Real) == 8 ? "double" : "single", options.threads,
+      core::vector_isa_name(core::vector_isa()),
       total, step_seconds, steps_end.cpu_seconds - steps_begin.cpu_seconds, rate, rate * bytes_per_particle / 1e9,
       static_cast<double>(usage_now.ru_maxrss) / 1024.0,
       static_cast<unsigned long long>(state_hash(state)));

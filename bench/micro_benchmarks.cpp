@@ -124,18 +124,29 @@ BENCHMARK(BM_Step_Double_N1e6)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->U
 // What the divider allows: a step of law 1 does, per particle, one square
 // root and three divisions (r/dx, (T*dy)/r, the acceleration's /m), which
 // the FP unit pipelines poorly. The same four on 4096 doubles in the L1
-// cache, as the stepper's AVX2 copy compiles them: the rate no step can
-// beat on one core, whatever the memory does.
-[[gnu::target("avx2")]] void divide_and_sqrt(const double* x, double* out, std::size_t n,
-                                             double dx, double mass) {
-#pragma omp simd
-  for (std::size_t i = 0; i < n; ++i) {
-    const double length = std::sqrt(x[i]);
-    out[i] = (((x[i] / dx) * x[i]) / length) / mass;
+// cache, as the stepper's AVX2 and AVX-512 copies compile them: the rate no
+// step can beat on one core, whatever the memory does.
+#define SOLWAVE_DIVIDE_AND_SQRT                                  \
+  _Pragma("omp simd") for (std::size_t i = 0; i < n; ++i) {      \
+    const double length = std::sqrt(x[i]);                       \
+    out[i] = (((x[i] / dx) * x[i]) / length) / mass;             \
   }
+[[gnu::target("avx2")]] void divide_and_sqrt_avx2(const double* x, double* out, std::size_t n,
+                                                  double dx, double mass) {
+  SOLWAVE_DIVIDE_AND_SQRT
 }
+[[gnu::target("avx512f")]] void divide_and_sqrt_avx512(const double* x, double* out,
+                                                      std::size_t n, double dx, double mass) {
+  SOLWAVE_DIVIDE_AND_SQRT
+}
+#undef SOLWAVE_DIVIDE_AND_SQRT
 
-void BM_DividerBound_Double(benchmark::State& state) {
+template <void (*divide_and_sqrt)(const double*, double*, std::size_t, double, double)>
+void divider_bound(benchmark::State& state, core::VectorIsa isa) {
+  if (static_cast<int>(core::widest_vector_isa()) < static_cast<int>(isa)) {
+    state.SkipWithError("the processor does not run this instruction set");
+    return;
+  }
   std::vector<double> x(4096), out(4096);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = 1.0 + 1e-3 * static_cast<double>(i);
   for (auto _ : state) {
@@ -144,7 +155,15 @@ void BM_DividerBound_Double(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(x.size()));
 }
+
+void BM_DividerBound_Double(benchmark::State& state) {
+  divider_bound<divide_and_sqrt_avx2>(state, core::VectorIsa::avx2);
+}
 BENCHMARK(BM_DividerBound_Double);
+void BM_DividerBound_Double_AVX512(benchmark::State& state) {
+  divider_bound<divide_and_sqrt_avx512>(state, core::VectorIsa::avx512);
+}
+BENCHMARK(BM_DividerBound_Double_AVX512);
 
 }  // namespace
 
