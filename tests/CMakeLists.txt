@@ -7,16 +7,24 @@ function(add_solwave_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SOLWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # tests/support/files.hpp and the other headers shared between folders.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(fortran_io)
 
+# Shared by the tests of the command: a command line through the shell.
+add_library(solwave_test_command STATIC support/command.cpp)
+target_include_directories(solwave_test_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(solwave_test_command PUBLIC GTest::gtest)
+
 # Shared by the golden and cross-check tests: engines in-process, programs
 # as child processes.
 add_library(solwave_test_support STATIC support/engines.cpp support/compare.cpp)
 target_include_directories(solwave_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(solwave_test_support PUBLIC solwave_literal solwave_core fmt::fmt)
+target_link_libraries(solwave_test_support PUBLIC solwave_literal solwave_core fmt::fmt
+  solwave_test_command)
 
 add_solwave_test(golden_test SOURCES golden/golden_test.cpp LIBS solwave_test_support)
 

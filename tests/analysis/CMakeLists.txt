@@ -8,7 +8,7 @@ add_solwave_test(analysis_svg_test SOURCES svg_test.cpp LIBS solwave_analysis Li
 add_solwave_test(analysis_report_test SOURCES report_test.cpp LIBS solwave_analysis)
 
 # The commands, and the checked-in docs/figures/, through the binary.
-add_solwave_test(analysis_commands_test SOURCES commands_test.cpp LIBS solwave_analysis)
+add_solwave_test(analysis_commands_test SOURCES commands_test.cpp LIBS solwave_analysis solwave_test_command)
 add_dependencies(analysis_commands_test solwave)
 target_compile_definitions(analysis_commands_test PRIVATE
   SOLWAVE_BINARY="$<TARGET_FILE:solwave>")

@@ -3,7 +3,6 @@
 // measures (docs/figures/regenerate.sh remakes them; this never runs it).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,32 +11,18 @@
 #include <fmt/format.h>
 
 #include "helpers.hpp"
+#include "support/command.hpp"
 
 namespace solwave::analysis::test {
 namespace {
 
 const std::string kSolwave = SOLWAVE_BINARY;
 
-struct Outcome {
-  std::string out, err;
-  int status;
-};
+using solwave::test::run_shell;
+using Outcome = solwave::test::CommandOutcome;
 
-Outcome solwave(const std::string& args) {
-  std::string err_path = testing::TempDir() + "solwave-analysis-stderr-XXXXXX";
-  close(mkstemp(err_path.data()));
-  const std::string command = kSolwave + " " + args + " 2>" + err_path;
-  FILE* pipe = popen(command.c_str(), "r");
-  Outcome outcome;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  outcome.err = read_file(err_path);
-  unlink(err_path.c_str());
-  return outcome;
-}
+// Runs `solwave ARGS` through the shell.
+Outcome solwave(const std::string& args) { return run_shell(kSolwave + " " + args); }
 
 TEST(Commands, CheckedInFiguresAreWhatTheBuildDraws) {
   for (int n = 1; n <= 9; ++n) {

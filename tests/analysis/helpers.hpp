@@ -7,17 +7,13 @@
 #include <string>
 
 #include "analysis/series.hpp"
+#include "support/files.hpp"
 
 namespace solwave::analysis::test {
 
 inline const std::string kSource = SOLWAVE_SOURCE_DIR;
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 inline std::string deck_path(const std::string& name) {
   return kSource + "/decks/" + name + ".deck";

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "support/command.hpp"
 #include "support/engines.hpp"
 
 namespace solwave::test {
@@ -19,28 +19,10 @@ namespace {
 const std::string kSource = SOLWAVE_SOURCE_DIR;
 const std::string kSolwave = SOLWAVE_BINARY;
 
-struct Outcome {
-  std::string out, err;
-  int status;
-};
+using Outcome = CommandOutcome;
 
-// Runs `solwave ARGS` through the shell; standard error goes to a file of
-// its own (ctest runs these tests in parallel processes).
-Outcome solwave(const std::string& args) {
-  std::string err_path = testing::TempDir() + "solwave-cli-stderr-XXXXXX";
-  close(mkstemp(err_path.data()));
-  const std::string command = kSolwave + " " + args + " 2>" + err_path;
-  FILE* pipe = popen(command.c_str(), "r");
-  Outcome outcome;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  outcome.err = read_file(err_path);
-  unlink(err_path.c_str());
-  return outcome;
-}
+// Runs `solwave ARGS` through the shell.
+Outcome solwave(const std::string& args) { return run_shell(kSolwave + " " + args); }
 
 std::string deck(const std::string& name) { return kSource + "/decks/" + name + ".deck"; }
 std::string golden(const std::string& dialect, const std::string& name) {

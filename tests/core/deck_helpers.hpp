@@ -8,6 +8,7 @@
 #include "core/run_deck.hpp"
 #include "fortran_io/card_reader.hpp"
 #include "fortran_io/printer.hpp"
+#include "support/files.hpp"
 
 namespace solwave::core::testing {
 
@@ -26,12 +27,7 @@ inline DeckOutput run_deck_text(const std::string& deck, const DeckOptions& opti
   return {printer.text(), warnings.str()};
 }
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 inline std::string source_path(const std::string& relative) {
   return std::string(SOLWAVE_SOURCE_DIR) + "/" + relative;

@@ -19,13 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSource = SOLWAVE_SOURCE_DIR;
 
-std::vector<std::string> deck_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kSource + "/decks"))
-    if (entry.path().extension() == ".deck") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> deck_names() { return test::deck_names(kSource); }
 
 using Case = std::tuple<std::string, Engine, fio::Dialect>;
 

@@ -18,6 +18,7 @@
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/printer.hpp"
 #include "literal/solwave_literal.hpp"
+#include "support/files.hpp"
 
 extern char** environ;
 
@@ -55,13 +56,6 @@ std::string temp_path(const char* what) {
   return path;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 ProgramOutcome run_with_input(const std::vector<std::string>& argv, std::string_view input,
@@ -93,8 +87,8 @@ ProgramOutcome run_with_input(const std::vector<std::string>& argv, std::string_
   while (waitpid(pid, &status, 0) < 0) {
   }
   ProgramOutcome outcome;
-  outcome.out = slurp(out_path);
-  outcome.err = slurp(err_path);
+  outcome.out = read_file(out_path);
+  outcome.err = read_file(err_path);
   outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   for (const std::string& path : {in_path, out_path, err_path}) unlink(path.c_str());
   return outcome;

@@ -1,6 +1,5 @@
 #include "support/engines.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/printer.hpp"
 #include "literal/solwave_literal.hpp"
+#include "support/command.hpp"
 
 namespace solwave::test {
 
@@ -47,25 +47,12 @@ RunResult run_program(const std::string& program, std::string_view deck) {
     out << deck;
   }
   close(fd);
-  const std::string command = program + " < " + path + " 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("popen failed: " + command);
-  RunResult result;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.printout.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const CommandOutcome outcome = run_shell(program + " < " + path);
   unlink(path);
+  RunResult result;
+  result.printout = outcome.out;
+  result.status = outcome.status;
   return result;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 const char* engine_name(Engine engine) { return engine == Engine::literal ? "literal" : "core"; }

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "fortran_io/dialect.hpp"
+#include "support/files.hpp"  // read_file, which most users of the engines want
 
 namespace solwave::test {
 
@@ -23,8 +24,6 @@ RunResult run_engine(Engine engine, std::string_view deck,
 
 // Runs PROGRAM < DECK and returns its standard output and exit status.
 RunResult run_program(const std::string& program, std::string_view deck);
-
-std::string read_file(const std::string& path);
 
 const char* engine_name(Engine engine);
 

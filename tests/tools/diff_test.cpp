@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/files.hpp"
 #include "tools/printout_diff.hpp"
 
 namespace solwave::tools {
@@ -19,12 +20,7 @@ namespace {
 
 const std::string kSource = SOLWAVE_SOURCE_DIR;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 struct Diffed {
   bool same;

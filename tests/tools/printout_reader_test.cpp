@@ -17,18 +17,14 @@
 
 #include "core/deck_cards.hpp"
 #include "fortran_io/card_reader.hpp"
+#include "support/files.hpp"
 
 namespace solwave::printout {
 namespace {
 
 const std::string kSource = SOLWAVE_SOURCE_DIR;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 const char* kHeader =
     "     N=   3     TENSION FORMULA= 1\n"

@@ -20,6 +20,7 @@
 #include "fortran_io/card_reader.hpp"
 #include "fortran_io/printer.hpp"
 #include "support/engines.hpp"
+#include "support/files.hpp"
 #include "tools/deck_check.hpp"
 #include "tools/deck_punch.hpp"
 
@@ -120,8 +121,9 @@ TEST(PunchValue, ReadBackBitForBit) {
     }
     ++punched;
     ASSERT_LE(text.size(), static_cast<std::size_t>(width)) << decimal;
-    if (d > 0)  // a point, or its d digits would be decimals
+    if (d > 0) {  // a point, or its d digits would be decimals
       ASSERT_NE(text.find('.'), std::string::npos) << decimal << " -> " << text;
+    }
     const std::string card = std::string(width - text.size(), ' ') + text;
     for (fio::BlankMode blank : {fio::BlankMode::null, fio::BlankMode::zero}) {
       std::istringstream in(card + "\n");
@@ -372,12 +374,7 @@ DeckSpec spec_of(const std::string& deck) {
   }
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 // The warnings check gives, without their places, less those about how a
 // field is punched (which a punched deck never has).

@@ -1,7 +1,6 @@
 // The tools as a user runs them: solwave check, punch, diff, run
 // --carriage and card-image decks; their streams, files and exit status.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,22 +8,17 @@
 #include <sstream>
 #include <string>
 
+#include "support/command.hpp"
+#include "support/files.hpp"
+
 namespace {
 
 const std::string kSource = SOLWAVE_SOURCE_DIR;
 const std::string kSolwave = SOLWAVE_BINARY;
 
-struct Outcome {
-  std::string out, err;
-  int status;
-};
+using Outcome = solwave::test::CommandOutcome;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using solwave::test::read_file;
 
 std::string temp_path(const std::string& stem) {
   std::string path = testing::TempDir() + "solwave-tools-" + stem + "-XXXXXX";
@@ -36,20 +30,8 @@ void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-// Runs `solwave ARGS` through the shell, standard error to a file of its own.
-Outcome solwave(const std::string& args) {
-  const std::string err_path = temp_path("stderr");
-  FILE* pipe = popen((kSolwave + " " + args + " 2>" + err_path).c_str(), "r");
-  Outcome outcome;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  outcome.err = read_file(err_path);
-  unlink(err_path.c_str());
-  return outcome;
-}
+// Runs `solwave ARGS` through the shell.
+Outcome solwave(const std::string& args) { return solwave::test::run_shell(kSolwave + " " + args); }
 
 std::string deck(const std::string& name) { return kSource + "/decks/" + name + ".deck"; }
 std::string golden(const std::string& dialect, const std::string& name) {
