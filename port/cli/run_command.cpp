@@ -99,41 +99,47 @@ int run_command(const RunOptions& options) {
   }
 
   fio::CardReader cards(deck->stream(), deck->name(), options.blank);
-  fio::CarriageFilter carriage(out, options.carriage_asa);  // --carriage asa: column 1 rendered
-  fio::Printer printer(options.dialect, carriage.file());
   // Set when the run stopped at a card: printed after the printout is out.
   std::string deck_message;
-  try {
-    run_engine(options, cards, printer);
-  } catch (const fio::DeckError& error) {
-    deck_message = error.what();
-  } catch (const DeckReadError& error) {
-    deck_message = fmt::format("{}:{}:1: error: cannot read card {} of the deck: {}",
-                               deck->name(), cards.cards_read() + 1, cards.cards_read() + 1,
-                               error.what());
-  } catch (const fio::OutputError& error) {
-    return fail(out_name, error.what());
-  } catch (const std::bad_alloc&) {
-    deck_message = deck->name() + ":" + std::to_string(cards.cards_read()) +
-                   ":1: error: out of memory running the deck";
-  } catch (const std::exception& error) {
+  {
+    // The filter and the printer write to out: they end (this block) before
+    // out is closed below, so that neither touches a closed FILE.
+    fio::CarriageFilter carriage(out, options.carriage_asa);  // --carriage asa: column 1 rendered
+    fio::Printer printer(options.dialect, carriage.file());
+    try {
+      run_engine(options, cards, printer);
+    } catch (const fio::DeckError& error) {
+      deck_message = error.what();
+    } catch (const DeckReadError& error) {
+      deck_message = fmt::format("{}:{}:1: error: cannot read card {} of the deck: {}",
+                                 deck->name(), cards.cards_read() + 1, cards.cards_read() + 1,
+                                 error.what());
+    } catch (const fio::OutputError& error) {
+      return fail(out_name, error.what());
+    } catch (const std::bad_alloc&) {
+      deck_message = deck->name() + ":" + std::to_string(cards.cards_read()) +
+                     ":1: error: out of memory running the deck";
+    } catch (const std::exception& error) {
+      try {
+        printer.flush();
+      } catch (const fio::OutputError&) {
+      }
+      fmt::print(stderr, "solwave: {}:{}: internal error: {} (please report it, with the deck)\n",
+                 deck->name(), cards.cards_read(), error.what());
+      return kInternalError;
+    }
+    // Everything printed before the bad card is written out, then the message.
     try {
       printer.flush();
-    } catch (const fio::OutputError&) {
+      carriage.finish();
+    } catch (const fio::OutputError& error) {
+      if (!deck_message.empty()) fmt::print(stderr, "solwave: {}\n", deck_message);
+      return fail(out_name, error.what());
     }
-    fmt::print(stderr, "solwave: {}:{}: internal error: {} (please report it, with the deck)\n",
-               deck->name(), cards.cards_read(), error.what());
-    return kInternalError;
   }
-  // Everything printed before the bad card is written out, then the message.
-  try {
-    printer.flush();
-    carriage.finish();
-    if (out_file && std::fclose(out_file.release()) != 0)
-      throw fio::OutputError(fmt::format("cannot write the printout: {}", std::strerror(errno)));
-  } catch (const fio::OutputError& error) {
+  if (out_file && std::fclose(out_file.release()) != 0) {
     if (!deck_message.empty()) fmt::print(stderr, "solwave: {}\n", deck_message);
-    return fail(out_name, error.what());
+    return fail(out_name, fmt::format("cannot write the printout: {}", std::strerror(errno)));
   }
   if (!deck_message.empty()) {
     fmt::print(stderr, "solwave: {}\n", deck_message);

@@ -30,6 +30,9 @@ Printer::Printer(Dialect dialect, std::FILE* out) : dialect_(dialect), out_(out)
 }
 
 Printer::~Printer() {
+  // Only what is left: after a flush() the FILE holds nothing of ours, and
+  // may be gone already.
+  if (buffer_.empty()) return;
   try {
     flush();
   } catch (const OutputError&) {

@@ -25,7 +25,7 @@ class Printer {
   explicit Printer(Dialect dialect, std::FILE* out = nullptr);
   Printer(const Printer&) = delete;
   Printer& operator=(const Printer&) = delete;
-  ~Printer();  // flushes, ignoring errors
+  ~Printer();  // flushes what is left, ignoring errors
 
   Dialect dialect() const { return dialect_; }
   void write_record(std::string_view record);
