@@ -23,6 +23,16 @@ add_solwave_test(robustness_cli_faults_test SOURCES cli_faults_test.cpp
 add_dependencies(robustness_cli_faults_test solwave)
 target_compile_definitions(robustness_cli_faults_test PRIVATE
   SOLWAVE_BINARY="$<TARGET_FILE:solwave>")
+# The command under valgrind's memcheck, where valgrind is installed.
+find_program(VALGRIND_PROGRAM valgrind)
+if(NOT VALGRIND_PROGRAM)
+  set(VALGRIND_PROGRAM "")
+  message(STATUS "valgrind missing: the memcheck tests will skip")
+endif()
+add_solwave_test(robustness_memcheck_test SOURCES memcheck_test.cpp LIBS solwave_test_command)
+add_dependencies(robustness_memcheck_test solwave)
+target_compile_definitions(robustness_memcheck_test PRIVATE
+  SOLWAVE_BINARY="$<TARGET_FILE:solwave>" SOLWAVE_VALGRIND="${VALGRIND_PROGRAM}")
 if(TARGET legacy_references)
   foreach(test robustness_truncation_test robustness_broken_crosscheck_test)
     add_dependencies(${test} legacy_references)

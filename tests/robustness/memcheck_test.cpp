@@ -1,0 +1,96 @@
+// The command under valgrind's memcheck, on each way a run can end: no
+// read or write of freed or unset memory, above all none of a FILE the
+// command has closed. glibc's stdio is not built with the sanitizers, so
+// ASan does not see into it; memcheck does. (It found the printer
+// flushing an -o file after run_command had closed it.)
+//
+// Skipped when valgrind is not installed, and in the sanitizer builds,
+// whose binaries memcheck cannot run.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "support/command.hpp"
+#include "support/files.hpp"
+
+namespace solwave::test {
+namespace {
+
+const std::string kSource = SOLWAVE_SOURCE_DIR;
+const std::string kSolwave = SOLWAVE_BINARY;
+const std::string kValgrind = SOLWAVE_VALGRIND;
+constexpr int kMemcheckError = 99;
+
+bool sanitized() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#endif
+#endif
+  return false;
+}
+
+// Runs `solwave ARGS` under memcheck; its findings make the status 99.
+CommandOutcome memcheck(const std::string& args) {
+  return run_shell(kValgrind + " -q --error-exitcode=" + std::to_string(kMemcheckError) +
+                   " " + kSolwave + " " + args);
+}
+
+class Memcheck : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (kValgrind.empty()) GTEST_SKIP() << "valgrind is not installed";
+    if (sanitized()) GTEST_SKIP() << "memcheck cannot run a sanitized build";
+  }
+  const std::string out_path = testing::TempDir() + "solwave-memcheck.out";
+  const std::string fig01 = kSource + "/decks/fig01.deck";
+};
+
+TEST_F(Memcheck, RunToAFile) {
+  for (const char* engine : {"core", "literal"}) {
+    SCOPED_TRACE(engine);
+    const CommandOutcome o =
+        memcheck(std::string("run --engine ") + engine + " -o " + out_path + " " + fig01);
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_EQ(read_file(out_path), read_file(kSource + "/golden/gfortran/fig01.out"));
+  }
+}
+
+TEST_F(Memcheck, RunToAFileThroughTheCarriageFilter) {
+  const CommandOutcome o = memcheck("run --carriage asa -o " + out_path + " " + fig01);
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_FALSE(read_file(out_path).empty());
+}
+
+TEST_F(Memcheck, RunToStandardOutput) {
+  const CommandOutcome o = memcheck("run " + fig01);
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, read_file(kSource + "/golden/gfortran/fig01.out"));
+}
+
+TEST_F(Memcheck, ABadCardWithAFile) {
+  // fig01 cut after its third card: the run stops at the fourth's READ.
+  const std::string deck = testing::TempDir() + "solwave-memcheck.deck";
+  const std::string text = read_file(fig01);
+  std::size_t end = 0;
+  for (int card = 0; card < 3; ++card) end = text.find('\n', end) + 1;
+  {
+    std::ofstream(deck, std::ios::binary) << text.substr(0, end);
+  }
+  const CommandOutcome o = memcheck("run -o " + out_path + " " + deck);
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("error: end of deck"), std::string::npos) << o.err;
+}
+
+TEST_F(Memcheck, AFullDisk) {
+  const CommandOutcome o = memcheck("run -o /dev/full " + fig01);
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("No space left on device"), std::string::npos) << o.err;
+}
+
+}  // namespace
+}  // namespace solwave::test
