@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -35,11 +37,16 @@ int main(int argc, char** argv) {
     return false;
   };
   if (args.empty() || !names_command(args[0])) args.insert(args.begin(), "run");
+  const std::string command = args[0].rfind('-', 0) == 0 ? "run" : args[0];
   std::reverse(args.begin(), args.end());  // CLI11 takes the arguments reversed
   try {
     app.parse(args);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;
+    // --help and --version as CLI11 prints them; a bad command line in the
+    // form of every other message of solwave's, status 2 as for bad input.
+    if (error.get_exit_code() == 0) return app.exit(error);
+    fmt::print(stderr, "solwave: error: {} (see 'solwave {} --help')\n", error.what(), command);
+    return 2;
   }
   return status;
 }

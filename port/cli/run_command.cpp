@@ -182,7 +182,7 @@ void add_run_command(CLI::App& app, int& status) {
   run->callback([options, &status] {
     if (options->engine == Engine::literal &&
         (options->double_precision || options->csv || options->energy || options->threads != 1)) {
-      status = fail("solwave run",
+      status = fail("run",
                     "--precision, --format, --energy and --threads need --engine core");
       return;
     }

@@ -70,13 +70,26 @@ TEST(Cli, BadOptionValueIsStatus2) {
   const Outcome o = solwave("run --dialect ibm " + deck("fig01"));
   EXPECT_EQ(o.status, 2);
   EXPECT_EQ(o.out, "");
-  EXPECT_NE(o.err.find("--dialect"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err,
+            "solwave: error: --dialect: 'ibm' is not one of gfortran|f2c (see 'solwave run "
+            "--help')\n");
+}
+
+TEST(Cli, UnknownOptionIsStatus2InTheUsualForm) {
+  const Outcome o = solwave("check --bogus " + deck("fig01"));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.err.rfind("solwave: error: ", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find("--bogus"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("(see 'solwave check --help')"), std::string::npos) << o.err;
 }
 
 TEST(Cli, CoreOnlyOptionsRefuseTheLiteralEngine) {
   const Outcome o = solwave("run --engine literal --precision double " + deck("fig01"));
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("--engine core"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err,
+            "solwave: run: error: --precision, --format, --energy and --threads need --engine "
+            "core\n");
 }
 
 TEST(Cli, MissingDeckIsReported) {
