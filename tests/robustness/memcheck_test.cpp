@@ -92,5 +92,30 @@ TEST_F(Memcheck, AFullDisk) {
   EXPECT_NE(o.err.find("No space left on device"), std::string::npos) << o.err;
 }
 
+// The other commands, each writing where it can write.
+TEST_F(Memcheck, TheOtherCommands) {
+  const std::string golden = kSource + "/golden/gfortran/fig06.out";
+  const std::string f2c = kSource + "/golden/f2c/fig06.out";
+  const std::string fig06 = kSource + "/decks/fig06.deck";
+  const struct {
+    std::string args;
+    int status;
+  } runs[] = {
+      {"check " + fig06, 0},
+      {"diff " + golden + " " + f2c, 0},
+      {"plot --figure 6 -o " + out_path + " " + fig06, 0},
+      {"plot --figure 6 " + golden, 0},
+      {"analyze --figure 6 " + fig06, 0},
+      {"punch --kmax 10 --iprint 5 --left 60,50 -o " + out_path, 0},
+      {"punch --kmax 10 --iprint 5 --left 60,50 -o /dev/full", 2},
+  };
+  for (const auto& run : runs) {
+    SCOPED_TRACE(run.args);
+    const CommandOutcome o = memcheck(run.args);
+    EXPECT_NE(o.status, kMemcheckError) << o.err;
+    EXPECT_EQ(o.status, run.status) << o.err;
+  }
+}
+
 }  // namespace
 }  // namespace solwave::test
