@@ -37,7 +37,7 @@ const std::string kGood = deck_of(kCards, kCards.size());
 
 // What the good deck prints before the READ of card `card` (1-based).
 std::string printout_before(int card) {
-  const EngineOutcome good = run_in_process(Engine::literal, deck_of(kCards, card - 1));
+  const RunResult good = run_engine(Engine::literal, deck_of(kCards, card - 1));
   return good.printout;
 }
 
@@ -45,17 +45,17 @@ constexpr Engine kEngines[] = {Engine::literal, Engine::core};
 
 void expect_error(const std::string& deck, const std::string& message, int before_card) {
   for (Engine engine : kEngines) {
-    const EngineOutcome o = run_in_process(engine, deck);
+    const RunResult o = run_engine(engine, deck);
     EXPECT_EQ(o.status, 2) << engine_name(engine);
-    EXPECT_EQ(o.message, message) << engine_name(engine);
+    EXPECT_EQ(o.error, message) << engine_name(engine);
     EXPECT_EQ(o.printout, printout_before(before_card)) << engine_name(engine);
   }
 }
 
 TEST(BadInput, TheGoodDeckRuns) {
   for (Engine engine : kEngines) {
-    const EngineOutcome o = run_in_process(engine, kGood);
-    EXPECT_EQ(o.status, 0) << o.message;
+    const RunResult o = run_engine(engine, kGood);
+    EXPECT_EQ(o.status, 0) << o.error;
     EXPECT_EQ(o.warnings, "");
   }
 }
@@ -129,11 +129,11 @@ TEST(BadInput, ASignBeforeBlanksIsGfortransZero) {
   const std::string exponent = deck_with(3, "   1.5E+          0.    1    3    1");
   const std::string integer = deck_with(3, "      .001        0.    1-        1");  // KMAX
   for (Engine engine : kEngines) {
-    const EngineOutcome e = run_in_process(engine, exponent);
-    EXPECT_EQ(e.status, 0) << e.message;
+    const RunResult e = run_engine(engine, exponent);
+    EXPECT_EQ(e.status, 0) << e.error;
     EXPECT_NE(e.printout.find("     DT= 1.50000"), std::string::npos) << e.printout;
-    const EngineOutcome i = run_in_process(engine, integer);
-    EXPECT_EQ(i.status, 0) << i.message;
+    const RunResult i = run_engine(engine, integer);
+    EXPECT_EQ(i.status, 0) << i.error;
   }
 }
 
@@ -158,13 +158,13 @@ TEST(BadInput, ValuesOutsideTheProgramsArrays) {
   // N > 510: the literal engine stops at the field (X(511) does not exist);
   // the core, which has no DIMENSION, warns and runs.
   const std::string big_n = deck_with(2, "  600    1    1");
-  const EngineOutcome literal = run_in_process(Engine::literal, big_n);
+  const RunResult literal = run_engine(Engine::literal, big_n);
   EXPECT_EQ(literal.status, 2);
-  EXPECT_EQ(literal.message,
+  EXPECT_EQ(literal.error,
             "deck:2:1: error: N read from columns 1-5 (\"  600\"): N = 600 is more than the "
             "program's DIMENSION 510 (the core engine has no such limit)");
-  const EngineOutcome core = run_in_process(Engine::core, big_n);
-  EXPECT_EQ(core.status, 0) << core.message;
+  const RunResult core = run_engine(Engine::core, big_n);
+  EXPECT_EQ(core.status, 0) << core.error;
   EXPECT_EQ(core.warnings,
             "solwave: deck:2:1: warning: N = 600 is more than the 1972 program's DIMENSION 510 "
             "could hold; running it anyway\n");
@@ -176,26 +176,26 @@ TEST(BadInput, ValuesOutsideTheProgramsArrays) {
   cards[4] = "";
   for (int i = 0; i < 37; ++i) cards.insert(cards.begin() + 4, "");  // 38 cards for V(2..600)
   const std::string big_jv = deck_of(cards, cards.size());
-  const EngineOutcome literal_jv = run_in_process(Engine::literal, big_jv);
-  EXPECT_EQ(literal_jv.message,
+  const RunResult literal_jv = run_engine(Engine::literal, big_jv);
+  EXPECT_EQ(literal_jv.error,
             "deck:4:6: error: JV read from columns 6-10 (\"  600\"): JV = 600 is more than the "
             "DIMENSION 510 of V");
-  const EngineOutcome core_jv = run_in_process(Engine::core, big_jv);
-  EXPECT_EQ(core_jv.status, 0) << core_jv.message;
+  const RunResult core_jv = run_engine(Engine::core, big_jv);
+  EXPECT_EQ(core_jv.status, 0) << core_jv.error;
   EXPECT_NE(core_jv.warnings.find("deck:4:6: warning: JV = 600"), std::string::npos);
 
   // JV2 < 1: V(0,2) does not exist in either engine.
   const std::string zero_jv2 = deck_with(4, "    1    3    0");
-  EXPECT_EQ(run_in_process(Engine::literal, zero_jv2).message,
+  EXPECT_EQ(run_engine(Engine::literal, zero_jv2).error,
             "deck:4:11: error: JV2 read from columns 11-15 (\"    0\"): JV2 = 0 is below the first "
             "subscript 1 of V");
-  EXPECT_EQ(run_in_process(Engine::core, zero_jv2).message,
+  EXPECT_EQ(run_engine(Engine::core, zero_jv2).error,
             "deck:4:11: error: JV2 = 0: READ 1004,(V(I,2),I=JV2,100) would store V(0,2), outside "
             "the velocity array, whose first index is 1");
   for (Engine engine : kEngines) {
-    const EngineOutcome o = run_in_process(engine, deck_with(4, "    1    3   -5"));
+    const RunResult o = run_engine(engine, deck_with(4, "    1    3   -5"));
     EXPECT_EQ(o.status, 2);
-    EXPECT_EQ(o.message.rfind("deck:4:11: error: JV2 ", 0), 0u) << o.message;
+    EXPECT_EQ(o.error.rfind("deck:4:11: error: JV2 ", 0), 0u) << o.error;
     EXPECT_EQ(o.printout, printout_before(5));
   }
 }
@@ -214,9 +214,9 @@ TEST(BadInput, Jv2BelowOneAfterTheFirstVelocityRead) {
 // Found by the broken-deck cross-check: a NUL in a field the literal
 // engine quotes cut its message short (what() ends at a NUL).
 TEST(BadInput, ANulInAQuotedFieldIsShownAsText) {
-  const EngineOutcome o =
-      run_in_process(Engine::literal, deck_with(3, "      .001        0.    1    3\0   0"s));
-  EXPECT_EQ(o.message,
+  const RunResult o =
+      run_engine(Engine::literal, deck_with(3, "      .001        0.    1    3\0   0"s));
+  EXPECT_EQ(o.error,
             "deck:3:31: error: IPRINT read from columns 31-35 (\"\\x00   0\"): IPRINT = 0: "
             "MOD(K,IPRINT) divides by zero at timestep 1 (the 1972 program dies here)");
 }
@@ -225,18 +225,18 @@ TEST(BadInput, ANulInAQuotedFieldIsShownAsText) {
 // step and loses its buffered printout; solwave stops at the IPRINT field
 // with everything the program had printed: the header and TIMESTEP 0.
 TEST(BadInput, PrintIntervalZero) {
-  const std::string good = run_in_process(Engine::literal, kGood).printout;
+  const std::string good = run_engine(Engine::literal, kGood).printout;
   const std::string up_to_the_fault = good.substr(0, good.find(" TIMESTEP=     1\n"));
   const std::string deck = deck_with(3, "      .001        0.    1    3    0");
-  const EngineOutcome literal = run_in_process(Engine::literal, deck);
-  EXPECT_EQ(literal.message,
+  const RunResult literal = run_engine(Engine::literal, deck);
+  EXPECT_EQ(literal.error,
             "deck:3:31: error: IPRINT read from columns 31-35 (\"    0\"): IPRINT = 0: "
             "MOD(K,IPRINT) divides by zero at timestep 1 (the 1972 program dies here)");
-  const EngineOutcome core = run_in_process(Engine::core, deck);
-  EXPECT_EQ(core.message,
+  const RunResult core = run_engine(Engine::core, deck);
+  EXPECT_EQ(core.error,
             "deck:3:31: error: IPRINT = 0: MOD(K,IPRINT) divides by zero after timestep 1, "
             "where the 1972 program dies; IPRINT must not be 0");
-  for (const EngineOutcome* o : {&literal, &core}) {
+  for (const RunResult* o : {&literal, &core}) {
     EXPECT_EQ(o->status, 2);
     EXPECT_EQ(o->printout, up_to_the_fault);
   }
@@ -248,10 +248,10 @@ TEST(BadInput, PrintIntervalZero) {
 TEST(BadInput, FewerThanTwoPointsRunWithAWarningOfTheCore) {
   for (const char* n : {"    1", "    0", "   -2"}) {
     const std::string deck = deck_with(2, std::string(n) + "    1    1");
-    const EngineOutcome literal = run_in_process(Engine::literal, deck);
-    const EngineOutcome core = run_in_process(Engine::core, deck);
-    EXPECT_EQ(literal.status, 0) << literal.message;
-    EXPECT_EQ(core.status, 0) << core.message;
+    const RunResult literal = run_engine(Engine::literal, deck);
+    const RunResult core = run_engine(Engine::core, deck);
+    EXPECT_EQ(literal.status, 0) << literal.error;
+    EXPECT_EQ(core.status, 0) << core.error;
     EXPECT_EQ(literal.warnings, "");
     EXPECT_EQ(core.warnings, "solwave: deck:2:1: warning: N = " + std::to_string(std::stoi(n)) +
                                  " is less than 2: a string without a segment, nothing moves; "
@@ -268,9 +268,9 @@ TEST(BadInput, EmptyAndBlankDecks) {
                1);
   // Blank cards are zeros: MASS = DX = 0, N = 0, ..., then JV2 = 0 stops it.
   for (Engine engine : kEngines) {
-    const EngineOutcome o = run_in_process(engine, "\n\n\n\n\n\n");
+    const RunResult o = run_engine(engine, "\n\n\n\n\n\n");
     EXPECT_EQ(o.status, 2);
-    EXPECT_EQ(o.message.rfind("deck:4:11: error: JV2 ", 0), 0u) << o.message;
+    EXPECT_EQ(o.error.rfind("deck:4:11: error: JV2 ", 0), 0u) << o.error;
   }
 }
 
@@ -294,12 +294,12 @@ TEST(BadInput, BytesThatDoNotPrint) {
   const std::string nul_in_n = deck_with(2, std::string("  2\0" "1    1    1", 15));
   const std::string noise_after = deck_with(2, std::string("   21    1    1\xff\xfe\x00\x01", 19));
   for (Engine engine : kEngines) {
-    const EngineOutcome n = run_in_process(engine, nul_in_n);
-    EXPECT_EQ(n.status, 0) << n.message;
+    const RunResult n = run_engine(engine, nul_in_n);
+    EXPECT_EQ(n.status, 0) << n.error;
     EXPECT_NE(n.printout.find("     N=   2 "), std::string::npos);
-    const EngineOutcome o = run_in_process(engine, noise_after);
-    EXPECT_EQ(o.status, 0) << o.message;
-    EXPECT_EQ(o.printout, run_in_process(engine, kGood).printout);
+    const RunResult o = run_engine(engine, noise_after);
+    EXPECT_EQ(o.status, 0) << o.error;
+    EXPECT_EQ(o.printout, run_engine(engine, kGood).printout);
   }
 }
 
@@ -312,12 +312,12 @@ TEST(BadInput, CarriageReturnsEndCards) {
   std::string split_by_newline = split;
   split_by_newline[split.find('\r')] = '\n';
   for (Engine engine : kEngines) {
-    const EngineOutcome o = run_in_process(engine, mac);
-    EXPECT_EQ(o.status, 0) << o.message;
-    EXPECT_EQ(o.printout, run_in_process(engine, kGood).printout);
-    const EngineOutcome s = run_in_process(engine, split);
-    const EngineOutcome n = run_in_process(engine, split_by_newline);
-    EXPECT_EQ(s.message, n.message);
+    const RunResult o = run_engine(engine, mac);
+    EXPECT_EQ(o.status, 0) << o.error;
+    EXPECT_EQ(o.printout, run_engine(engine, kGood).printout);
+    const RunResult s = run_engine(engine, split);
+    const RunResult n = run_engine(engine, split_by_newline);
+    EXPECT_EQ(s.error, n.error);
     EXPECT_EQ(s.printout, n.printout);
   }
 }

@@ -15,16 +15,16 @@ constexpr int kSigfpe = 128 + 8;
 
 // "deck:CARD:COLUMN: error: MESSAGE", one line of printable ASCII, at a
 // card the engine has read or the one it was waiting for.
-std::string check_message_form(const EngineOutcome& outcome, const char* engine) {
+std::string check_message_form(const RunResult& outcome, const char* engine) {
   static const std::regex form("deck:([0-9]+):([0-9]+): error: [^\n]+");
   std::smatch match;
-  if (!std::regex_match(outcome.message, match, form))
+  if (!std::regex_match(outcome.error, match, form))
     return fmt::format("{}: message not of the form DECK:CARD:COLUMN: error: [{}]", engine,
-                       outcome.message);
-  for (char c : outcome.message)
+                       outcome.error);
+  for (char c : outcome.error)
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
       return fmt::format("{}: a byte {:#04x} that does not print in [{}]", engine,
-                         static_cast<unsigned char>(c), outcome.message);
+                         static_cast<unsigned char>(c), outcome.error);
   const int card = std::stoi(match[1]), column = std::stoi(match[2]);
   if (card < 1 || card > outcome.cards_read + 1 || column < 1)
     return fmt::format("{}: card {} column {} is not a place in the deck ({} cards read)",
@@ -70,8 +70,8 @@ const char* verdict_name(Verdict verdict) {
 
 DeckCheck check_against_gfortran(const std::string& gfortran, const std::string& deck) {
   DeckCheck check;
-  const EngineOutcome literal = run_in_process(Engine::literal, deck);
-  const EngineOutcome core = run_in_process(Engine::core, deck);
+  const RunResult literal = run_engine(Engine::literal, deck);
+  const RunResult core = run_engine(Engine::core, deck);
   auto fail = [&check](std::string why) {
     if (check.failure.empty()) check.failure = std::move(why);
   };
@@ -81,8 +81,8 @@ DeckCheck check_against_gfortran(const std::string& gfortran, const std::string&
 
   // Subscripts outside DIMENSION 510: undefined in the 1972 program, so
   // only the engines' own rules are checked (the core runs N, JV > 510).
-  if (literal.message.find("DIMENSION") != std::string::npos ||
-      literal.message.find("below the first subscript") != std::string::npos) {
+  if (literal.error.find("DIMENSION") != std::string::npos ||
+      literal.error.find("below the first subscript") != std::string::npos) {
     check.verdict = Verdict::outside_arrays;
     if (core.printout.compare(0, literal.printout.size(), literal.printout) != 0)
       fail("outside DIMENSION: the literal engine's printout is not where the core's begins");
@@ -91,33 +91,33 @@ DeckCheck check_against_gfortran(const std::string& gfortran, const std::string&
   // Otherwise the two engines do the same thing, to the byte, and stop at
   // the same place (the words of a fault such as IPRINT = 0 are each
   // engine's own).
-  if (literal.status != core.status || place(literal.message) != place(core.message))
+  if (literal.status != core.status || place(literal.error) != place(core.error))
     fail(fmt::format("engines disagree: literal {} [{}], core {} [{}]", literal.status,
-                     literal.message, core.status, core.message));
+                     literal.error, core.status, core.error));
   const std::string engines = first_difference(literal.printout, core.printout);
   if (!engines.empty()) fail("engines print differently: " + engines);
 
   const ProgramOutcome reference = run_with_input({gfortran}, deck);
   if (reference.status == 0) {
     check.verdict = Verdict::ran_to_stop;
-    if (literal.status != 0) fail("gfortran ran to its STOP, solwave stopped: " + literal.message);
+    if (literal.status != 0) fail("gfortran ran to its STOP, solwave stopped: " + literal.error);
   } else if (reference.status == 2) {
     check.verdict = Verdict::runtime_error;
     const std::string gfortran_error = runtime_error_line(reference.err);
     if (literal.status != 2) {
       fail("gfortran stopped with [" + gfortran_error + "], solwave ran to its STOP");
     } else {
-      if (!same_kind(gfortran_error, literal.message))
-        fail("gfortran [" + gfortran_error + "], solwave [" + literal.message + "]");
+      if (!same_kind(gfortran_error, literal.error))
+        fail("gfortran [" + gfortran_error + "], solwave [" + literal.error + "]");
       const std::string read = gfortran_read_at(reference.err);
-      if (read != solwave_read_in(literal.message))
+      if (read != solwave_read_in(literal.error))
         fail(fmt::format("gfortran stopped at READ {}, solwave at READ {}: [{}]", read,
-                         solwave_read_in(literal.message), literal.message));
+                         solwave_read_in(literal.error), literal.error));
     }
   } else if (reference.status == kSigfpe) {
     check.verdict = Verdict::divide_by_zero;
-    if (literal.message.find("IPRINT = 0") == std::string::npos)
-      fail("gfortran died of SIGFPE, solwave: [" + literal.message + "]");
+    if (literal.error.find("IPRINT = 0") == std::string::npos)
+      fail("gfortran died of SIGFPE, solwave: [" + literal.error + "]");
     if (literal.printout.compare(0, reference.out.size(), reference.out) != 0)
       fail("the buffered part gfortran kept is not a prefix of solwave's printout");
     const ProgramOutcome unbuffered =

@@ -10,41 +10,14 @@
 #include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 
-#include "core/run_deck.hpp"
-#include "fortran_io/card_reader.hpp"
-#include "fortran_io/deck_error.hpp"
-#include "fortran_io/printer.hpp"
-#include "literal/solwave_literal.hpp"
 #include "support/files.hpp"
 
 extern char** environ;
 
 namespace solwave::test {
-
-EngineOutcome run_in_process(Engine engine, std::string_view deck, fio::Dialect dialect,
-                             fio::BlankMode blank) {
-  std::istringstream in{std::string(deck)};
-  fio::CardReader cards(in, "deck", blank);
-  fio::Printer printer(dialect);
-  std::ostringstream warnings;
-  EngineOutcome outcome;
-  try {
-    if (engine == Engine::literal)
-      literal::run(cards, printer);
-    else
-      core::run_deck(cards, printer, core::DeckOptions{}, warnings);
-  } catch (const fio::DeckError& error) {
-    outcome.message = error.what();
-    outcome.status = 2;
-  }
-  outcome.printout = printer.text();
-  outcome.warnings = warnings.str();
-  outcome.cards_read = cards.cards_read();
-  return outcome;
-}
 
 namespace {
 

@@ -1,7 +1,6 @@
-// What the robustness tests need beyond tests/support: an engine run that
-// also keeps the warnings and how many cards were read when it stopped, and
-// a reference build run that keeps its standard error and the signal that
-// killed it.
+// What the robustness tests need beyond tests/support (whose run_engine
+// runs a deck in-process): a program run that keeps its standard error and
+// the signal that killed it, and the decks and messages the tests compare.
 #pragma once
 
 #include <string>
@@ -12,19 +11,6 @@
 #include "support/engines.hpp"
 
 namespace solwave::test {
-
-struct EngineOutcome {
-  std::string printout;
-  std::string message;   // "deck:CARD:COLUMN: error: ..." of the DeckError, or empty
-  std::string warnings;  // the core's "solwave: deck:...: warning: ..." lines
-  int status = 0;        // 0, or 2 after a DeckError
-  int cards_read = 0;    // when the run stopped
-};
-
-// The deck is named "deck" in messages.
-EngineOutcome run_in_process(Engine engine, std::string_view deck,
-                             fio::Dialect dialect = fio::Dialect::gfortran,
-                             fio::BlankMode blank = fio::BlankMode::null);
 
 struct ProgramOutcome {
   std::string out, err;

@@ -36,8 +36,8 @@ TEST_P(CutAtEveryCard, NamesTheReadWaitingAndKeepsThePrintout) {
   for (std::size_t kept = 0; kept < cards.size(); ++kept) {
     const std::string deck = deck_of(cards, kept);
     const std::string where = name + " cut after card " + std::to_string(kept);
-    const EngineOutcome literal = run_in_process(Engine::literal, deck);
-    const EngineOutcome core = run_in_process(Engine::core, deck);
+    const RunResult literal = run_engine(Engine::literal, deck);
+    const RunResult core = run_engine(Engine::core, deck);
     if (literal.status == 0) {  // the cards after the STOP are never read
       EXPECT_EQ(literal.printout, golden) << where;
       EXPECT_EQ(core.status, 0) << where;
@@ -45,18 +45,18 @@ TEST_P(CutAtEveryCard, NamesTheReadWaitingAndKeepsThePrintout) {
     }
     ++cuts;
     std::smatch match;
-    ASSERT_TRUE(std::regex_match(literal.message, match, end_of_deck))
-        << where << ": " << literal.message;
-    EXPECT_EQ(std::stoul(match[1]), kept + 1) << where << ": " << literal.message;
-    EXPECT_EQ(core.message, literal.message) << where;
+    ASSERT_TRUE(std::regex_match(literal.error, match, end_of_deck))
+        << where << ": " << literal.error;
+    EXPECT_EQ(std::stoul(match[1]), kept + 1) << where << ": " << literal.error;
+    EXPECT_EQ(core.error, literal.error) << where;
     EXPECT_EQ(literal.printout, golden.substr(0, literal.printout.size())) << where;
     EXPECT_EQ(core.printout, literal.printout) << where;
     if (!gfortran.empty()) {
       const ProgramOutcome reference = run_with_input({gfortran}, deck);
       EXPECT_EQ(reference.status, 2) << where;
       EXPECT_NE(reference.err.find("End of file"), std::string::npos) << where << reference.err;
-      EXPECT_EQ(gfortran_read_at(reference.err), solwave_read_in(literal.message))
-          << where << ": " << literal.message;
+      EXPECT_EQ(gfortran_read_at(reference.err), solwave_read_in(literal.error))
+          << where << ": " << literal.error;
       EXPECT_EQ(reference.out, literal.printout) << where;
     }
   }

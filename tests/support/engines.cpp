@@ -22,19 +22,20 @@ RunResult run_engine(Engine engine, std::string_view deck, fio::Dialect dialect,
   std::istringstream in{std::string(deck)};
   fio::CardReader cards(in, "deck", blank);
   fio::Printer printer(dialect);
+  std::ostringstream warnings;
   RunResult result;
   try {
-    if (engine == Engine::literal) {
+    if (engine == Engine::literal)
       literal::run(cards, printer);
-    } else {
-      std::ostringstream warnings;
+    else
       core::run_deck(cards, printer, core::DeckOptions{}, warnings);
-    }
   } catch (const fio::DeckError& error) {
     result.error = error.what();
     result.status = 2;
   }
   result.printout = printer.text();
+  result.warnings = warnings.str();
+  result.cards_read = cards.cards_read();
   return result;
 }
 

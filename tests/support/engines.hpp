@@ -14,10 +14,13 @@ enum class Engine { literal, core };
 
 struct RunResult {
   std::string printout;  // standard output
-  std::string error;     // the DeckError message, or empty
+  std::string error;     // the DeckError message ("deck:CARD:COLUMN: error: ..."), or empty
+  std::string warnings;  // the core's "solwave: deck:...: warning: ..." lines (run_engine)
   int status = 0;        // 0, or 2 after a DeckError
+  int cards_read = 0;    // when the run stopped (run_engine)
 };
 
+// The deck is named "deck" in messages.
 RunResult run_engine(Engine engine, std::string_view deck,
                      fio::Dialect dialect = fio::Dialect::gfortran,
                      fio::BlankMode blank = fio::BlankMode::null);
