@@ -75,6 +75,18 @@ Outcome run(bool literal, const std::string& deck, fio::Dialect dialect, fio::Bl
   return outcome;
 }
 
+// The printout with libf2c's NaN signs folded: "-nan" and "nan" are the
+// same NaN printed, and which sign an operation on two NaNs returns is the
+// compiler's choice of operand order (RECONSTRUCTION.md, the f2c dialect's
+// departures). The core orders them as GCC compiles the f2c build, and
+// tests/golden and tests/crosscheck hold it to that; built by clang, as the
+// fuzz targets are, the two engines may differ in the sign alone.
+std::string nan_signs_folded(std::string printout) {
+  for (std::size_t at = 0; (at = printout.find("-nan", at)) != std::string::npos; at += 4)
+    printout[at] = ' ';
+  return printout;
+}
+
 // "fuzz:CARD:COLUMN:" of an error message.
 std::string place(const std::string& error) {
   std::size_t colon = error.find(':');
@@ -112,7 +124,11 @@ int deck_target(const std::uint8_t* data, std::size_t size) {
               place(literal.error) == place(core.error),
           "the engines stop at different places: literal [" + literal.error + "], core [" +
               core.error + "]");
-  require(literal.printout == core.printout, "the engines print differently");
+  if (dialect == fio::Dialect::f2c)
+    require(nan_signs_folded(literal.printout) == nan_signs_folded(core.printout),
+            "the engines print differently (NaN signs aside)");
+  else
+    require(literal.printout == core.printout, "the engines print differently");
   return 0;
 }
 
