@@ -8,14 +8,16 @@
 //
 // --path record checks instead the printout's own F10.5 digit generator
 // (fixed_record.hpp): detail::write_f10_5 field by field and
-// detail::write_f10_5_fields eight consecutive patterns at once (the AVX2
-// path where the processor has it), against the exact path, or with
+// detail::write_f10_5_fields on ten consecutive patterns at once, a
+// record, by each of its vector paths the processor has (AVX2, eight and
+// two; AVX-512, ten of sixteen lanes), against the exact path, or with
 // --reference general against fmt, and the flags they return (whether the
 // fields printed as numbers, which the blow-up watch trusts). The exact path agrees with fmt on every
 // float in F10.5 (the default run), so the faster reference suffices.
 //
 //   bench_exhaustive_f_edit [--threads T] [--field W.D] [--dialects gfortran|both]
 //                           [--path exact|record] [--reference exact|general]
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -24,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <span>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -65,6 +68,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_exhaustive_f_edit: --path record is F10.5 only\n");
     return 2;
   }
+  // The record path's vector paths this processor has (the scalar one is
+  // write_f10_5 itself, checked field by field).
+  constexpr int kPaths = 2;
+  detail::FieldPath vector_paths[kPaths];
+  int paths = 0;
+  std::string path_names = "record(scalar";
+  for (detail::FieldPath path : {detail::FieldPath::avx2, detail::FieldPath::avx512}) {
+    if (!detail::field_path_available(path)) continue;
+    vector_paths[paths++] = path;
+    path_names += path == detail::FieldPath::avx2 ? ",avx2" : ",avx512";
+  }
+  path_names += ")";
   const auto start = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> next{0}, checked{0}, differing{0};
   std::mutex print;
@@ -75,19 +90,26 @@ int main(int argc, char** argv) {
     for (;;) {
       const std::uint64_t begin = next.fetch_add(kSlice);
       if (begin >= (1ull << 32)) break;
-      // Eight consecutive patterns at a time: the record path's groups.
-      for (std::uint64_t group = begin; group < begin + kSlice; group += 8) {
-        float values[8];
-        for (int k = 0; k < 8; ++k)
+      // Ten consecutive patterns at a time: a record, as the printout's
+      // table makes them (the slice's last group is shorter).
+      for (std::uint64_t group = begin; group < begin + kSlice; group += 10) {
+        const int count = static_cast<int>(std::min<std::uint64_t>(10, begin + kSlice - group));
+        float values[10];
+        for (int k = 0; k < count; ++k)
           values[k] = std::bit_cast<float>(static_cast<std::uint32_t>(group + k));
+        const std::span<const float> fields_in(values, static_cast<std::size_t>(count));
         for (Dialect dialect : {Dialect::gfortran, Dialect::f2c}) {
           if (dialect == Dialect::f2c && !both) continue;
-          // The record path: eight fields at once (in AVX2 where there is
-          // AVX2), and the group's number flag.
-          char fields[8 * 10 + detail::f10_5_room];
-          const bool group_numbers = record && detail::write_f10_5_fields(fields, values, dialect);
+          // The record path: the fields at once, by each vector path, and
+          // the group's number flag.
+          char fields[kPaths][10 * 10 + detail::f10_5_room];
+          bool group_numbers[kPaths] = {};
+          if (record)
+            for (int p = 0; p < paths; ++p)
+              group_numbers[p] =
+                  detail::write_f10_5_fields(fields[p], fields_in, dialect, vector_paths[p]);
           bool all_numbers = true;
-          for (int k = 0; k < 8; ++k) {
+          for (int k = 0; k < count; ++k) {
             const std::uint64_t bits = group + k;
             const float value = values[k];
             exact.clear();
@@ -101,7 +123,9 @@ int main(int argc, char** argv) {
               // the text holds no character of NaN, Infinity or asterisks.
               const bool looks = exact.find_first_of("*NnIi") == std::string::npos;
               all_numbers &= looks;
-              wrong = number != looks || std::string_view(fields + 10 * k, 10) != exact;
+              wrong = number != looks;
+              for (int p = 0; p < paths; ++p)
+                wrong |= std::string_view(fields[p] + 10 * k, 10) != exact;
             } else {
               edit_f(exact, value, w, d, dialect);
             }
@@ -114,13 +138,16 @@ int main(int argc, char** argv) {
               std::printf("DIFFERENT %08llx %s: checked [%s] group [%.10s]%s reference [%s]\n",
                           static_cast<unsigned long long>(bits),
                           dialect == Dialect::f2c ? "f2c" : "gfortran", exact.c_str(),
-                          record ? fields + 10 * k : "", wrong ? " (wrong)" : "", general.c_str());
+                          record && paths > 0 ? fields[0] + 10 * k : "", wrong ? " (wrong)" : "",
+                          general.c_str());
             }
           }
-          if (record && group_numbers != all_numbers && ++bad <= 10) {
-            std::lock_guard<std::mutex> lock(print);
-            std::printf("DIFFERENT group %08llx: wrong number flag\n",
-                        static_cast<unsigned long long>(group));
+          for (int p = 0; record && p < paths; ++p) {
+            if (group_numbers[p] != all_numbers && ++bad <= 10) {
+              std::lock_guard<std::mutex> lock(print);
+              std::printf("DIFFERENT group %08llx path %d: wrong number flag\n",
+                          static_cast<unsigned long long>(group), p);
+            }
           }
         }
       }
@@ -136,12 +163,8 @@ int main(int argc, char** argv) {
   std::printf(
       "field=F%d.%d path=%s reference=%s dialects=%s floats=4294967296 edits=%llu "
       "differing=%llu threads=%d seconds=%.0f\n",
-      w, d,
-      !record                           ? "exact"
-      : detail::fast_fields_available() ? "record(scalar,avx2)"
-                                        : "record(scalar)",
-      general_reference ? "general" : "exact", both ? "gfortran,f2c" : "gfortran",
-      static_cast<unsigned long long>(checked.load()),
+      w, d, !record ? "exact" : path_names.c_str(), general_reference ? "general" : "exact",
+      both ? "gfortran,f2c" : "gfortran", static_cast<unsigned long long>(checked.load()),
       static_cast<unsigned long long>(differing.load()), threads, seconds);
   return differing.load() == 0 ? 0 : 1;
 }

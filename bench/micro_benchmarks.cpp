@@ -95,7 +95,11 @@ BENCHMARK(BM_Print2003_N510);
 // The same table by print_10f10_5, as the printout makes it: the records
 // formatted straight into the Printer's block.
 void BM_Print10F10_5_N510(benchmark::State& state) {
-  const std::vector<float> y = printout_values(510);
+  std::vector<float> y = printout_values(510);
+  // Arg 1: the string ahead of a wave, as with DT = .0001: every other
+  // position a tiny value, subnormal ones among them.
+  if (state.range(0) == 1)
+    for (std::size_t i = 0; i < y.size(); i += 2) y[i] = std::ldexp(y[i], -130 + int(i % 12));
   std::FILE* null = std::fopen("/dev/null", "w");
   {
     fio::Printer printer(fio::Dialect::gfortran, null);
@@ -105,7 +109,7 @@ void BM_Print10F10_5_N510(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(y.size()));
   state.SetBytesProcessed(state.iterations() * 51 * 101);
 }
-BENCHMARK(BM_Print10F10_5_N510);
+BENCHMARK(BM_Print10F10_5_N510)->Arg(0)->Arg(1);
 
 // One step of a string started as Figure 1 and already moving.
 template <class Real>

@@ -174,9 +174,18 @@ namespace {
 // The sign, the asterisks' test and the head's index in 32-bit lanes; the
 // text then from the tables, field by field. A group holding a value
 // f10_5 does not print as a number goes to f10_5 whole. Returns false for
-// such a group (true: eight numbers), having written it.
-[[gnu::target("avx2")]] bool eight_fields_avx2(char* out, const float* values, Dialect dialect) {
-  const __m256i bits = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(values));
+// such a group (true: all numbers), having written it.
+//
+// count (1 to 8) fields: a shorter group, the last two of a record of ten,
+// is loaded with a mask (the lanes past it read nothing and are zero), so
+// that no field of the table goes the scalar way.
+[[gnu::target("avx2")]] bool eight_fields_avx2(char* out, const float* values, int count,
+                                               Dialect dialect) {
+  const __m256i lanes =
+      _mm256_cmpgt_epi32(_mm256_set1_epi32(count), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  const __m256i bits = count == 8
+                           ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(values))
+                           : _mm256_maskload_epi32(reinterpret_cast<const int*>(values), lanes);
   const __m256i magnitude = _mm256_and_si256(bits, _mm256_set1_epi32(kMagnitude));
   // |x| >= 2^14, Infinity, NaN (as integers: the bits are below 2^31).
   const __m256i wide =
@@ -225,10 +234,10 @@ namespace {
   }
   if (fallback != 0) [[unlikely]] {
     bool numbers = true;
-    for (int k = 0; k < 8; ++k) numbers &= f10_5(out + kWidth * k, values[k], dialect);
+    for (int k = 0; k < count; ++k) numbers &= f10_5(out + kWidth * k, values[k], dialect);
     return numbers;
   }
-  for (int k = 0; k < 8; ++k)
+  for (int k = 0; k < count; ++k)
     put_columns(out + kWidth * k, static_cast<std::uint32_t>(head[k]),
                 static_cast<std::uint32_t>(high[k]), static_cast<std::uint32_t>(low[k]));
   return true;
@@ -238,27 +247,228 @@ bool has_avx2() {
   static const bool has = __builtin_cpu_supports("avx2") != 0;
   return has;
 }
+
+#define SOLWAVE_F10_5_AVX512 1
+// The bytes of a group of up to sixteen fields, as the AVX-512 path
+// assembles them: output byte p is column p % 10 of field k = p / 10, and
+// comes from one of three vectors of sixteen 32-bit lanes, lane k of each
+// holding that field's columns 1-4 (the head), 5-8 ('.' and the first
+// three decimals) and, in its two low bytes, 9-10. For each 64 bytes of
+// output ("chunk"): the index of each byte in the head and the middle
+// columns taken as one table of 128 bytes, and which bytes are the last
+// two columns instead, with their index in that vector.
+struct SixteenFieldLayout {
+  std::uint8_t pair_index[3][64];  // head bytes 0-63, middle 64-127
+  std::uint8_t tail_index[3][64];
+  std::uint64_t tail_bytes[3];  // bit b: byte b of the chunk is a column 9 or 10
+};
+
+constexpr SixteenFieldLayout make_sixteen_field_layout() {
+  SixteenFieldLayout layout{};
+  for (int chunk = 0; chunk < 3; ++chunk) {
+    for (int b = 0; b < 64; ++b) {
+      const int p = 64 * chunk + b, field = p / kWidth, column = p % kWidth;
+      if (field >= 16) continue;  // past the sixteenth field: never stored
+      if (column < 4) {
+        layout.pair_index[chunk][b] = static_cast<std::uint8_t>(4 * field + column);
+      } else if (column < 8) {
+        layout.pair_index[chunk][b] = static_cast<std::uint8_t>(64 + 4 * field + column - 4);
+      } else {
+        layout.tail_index[chunk][b] = static_cast<std::uint8_t>(4 * field + column - 8);
+        layout.tail_bytes[chunk] |= std::uint64_t{1} << b;
+      }
+    }
+  }
+  return layout;
+}
+
+constexpr SixteenFieldLayout sixteen_field_layout = make_sixteen_field_layout();
+
+#define SOLWAVE_AVX512_TARGET gnu::target("avx512f,avx512bw,avx512vbmi")
+// GCC 12's AVX-512 headers start some results from _mm512_undefined and
+// then warn that they may be used uninitialized (they are all written).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Eight of sixteen lanes of the arithmetic of eight_fields_avx2.
+struct Split16 {
+  __m256i integer, high, low;
+};
+[[SOLWAVE_AVX512_TARGET, gnu::always_inline]] inline Split16 split16(__m256 eight) {
+  const __m512d scale = _mm512_set1_pd(1e5), round = _mm512_set1_pd(0x1p52),
+                half = _mm512_set1_pd(0.5), tenth5 = _mm512_set1_pd(1e-5),
+                thousand = _mm512_set1_pd(1e3), tenth3 = _mm512_set1_pd(1e-3);
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  const __m512d scaled = _mm512_mul_pd(_mm512_cvtps_pd(eight), scale);
+  const __m512d t = _mm512_sub_pd(_mm512_add_pd(scaled, round), round);
+  const __m512d i = _mm512_roundscale_pd(_mm512_mul_pd(_mm512_add_pd(t, half), tenth5), kFloor);
+  const __m512d d = _mm512_sub_pd(t, _mm512_mul_pd(i, scale));
+  const __m512d h = _mm512_roundscale_pd(_mm512_mul_pd(_mm512_add_pd(d, half), tenth3), kFloor);
+  const __m512d l = _mm512_sub_pd(d, _mm512_mul_pd(h, thousand));
+  return Split16{_mm512_cvttpd_epi32(i), _mm512_cvttpd_epi32(h), _mm512_cvttpd_epi32(l)};
+}
+[[SOLWAVE_AVX512_TARGET, gnu::always_inline]] inline __m512i join16(__m256i low, __m256i high) {
+  return _mm512_inserti64x4(_mm512_castsi256_si512(low), high, 1);
+}
+[[SOLWAVE_AVX512_TARGET, gnu::always_inline]] inline __m512i times(__m512i x, int k) {
+  return _mm512_mullo_epi32(x, _mm512_set1_epi32(k));
+}
+
+// Up to sixteen fields at once, the text too in 512-bit vectors: the
+// arithmetic of eight_fields_avx2 (the same exact steps, sixteen lanes);
+// the digits by multiplying by reciprocals (for the decimals' pairs and
+// triples, below 1000: x / 10 = (x * 205) >> 11, x / 100 = (x * 41) >> 12;
+// for the integer part, below 10^4: x / 10 = (x * 6554) >> 16, x / 100 =
+// (x * 5243) >> 19, x / 1000 = (x * 8389) >> 23, each exact on its range,
+// checked exhaustively by the tests); then the columns put in their places by byte permutations
+// (AVX-512 VBMI) and stored with a mask, so that exactly the count fields'
+// columns are written. A group holding a value f10_5 does not print as a
+// number goes to f10_5 whole, as in eight_fields_avx2.
+[[SOLWAVE_AVX512_TARGET]] bool sixteen_fields_avx512(char* out, const float* values, int count,
+                                                     Dialect dialect) {
+  const __mmask16 lanes = static_cast<__mmask16>((1u << count) - 1);  // count 1 to 16
+  const __m512i bits = _mm512_maskz_loadu_epi32(lanes, values);
+  const __m512i magnitude = _mm512_and_si512(bits, _mm512_set1_epi32(kMagnitude));
+  __mmask16 fallback =
+      _mm512_cmpgt_epi32_mask(magnitude, _mm512_set1_epi32(static_cast<int>(kTwoTo14 - 1)));
+  if (fallback == 0) {
+    const __m512 absolute = _mm512_castsi512_ps(magnitude);
+    const Split16 first = split16(_mm512_castps512_ps256(absolute));
+    const Split16 second =
+        split16(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(absolute), 1)));
+    const __m512i integer = join16(first.integer, second.integer);
+    const __m512i high = join16(first.high, second.high);
+    const __m512i low = join16(first.low, second.low);
+    // The '-' shows unless libf2c prints the item as zero (n = 0).
+    const __mmask16 zero =
+        _mm512_cmpeq_epi32_mask(_mm512_or_si512(integer, _mm512_or_si512(high, low)),
+                                _mm512_setzero_si512());
+    const __mmask16 negative = _mm512_cmplt_epi32_mask(bits, _mm512_setzero_si512());
+    const bool f2c = dialect == Dialect::f2c;
+    const __mmask16 sign = f2c ? static_cast<__mmask16>(negative & ~zero) : negative;
+    // Asterisks: 5 digits, or 4 and a '-'.
+    const __m512i limit =
+        _mm512_mask_blend_epi32(sign, _mm512_set1_epi32(9999), _mm512_set1_epi32(999));
+    fallback = _mm512_cmpgt_epi32_mask(integer, limit);
+    if (fallback == 0) {
+      // Columns 1-4: the integer part's four digits, the leading ones
+      // blank (all four for libf2c's zero), the '-' in the last of those.
+      const __m512i thousands = _mm512_srli_epi32(times(integer, 8389), 23);
+      const __m512i hundreds = _mm512_srli_epi32(times(integer, 5243), 19);  // I / 100
+      const __m512i tens = _mm512_srli_epi32(times(integer, 6554), 16);      // I / 10
+      const __m512i digits = _mm512_add_epi32(
+          _mm512_set1_epi32(0x30303030),
+          _mm512_or_si512(
+              _mm512_or_si512(thousands,
+                              _mm512_slli_epi32(_mm512_sub_epi32(hundreds, times(thousands, 10)),
+                                                8)),
+              _mm512_or_si512(_mm512_slli_epi32(_mm512_sub_epi32(tens, times(hundreds, 10)), 16),
+                              _mm512_slli_epi32(_mm512_sub_epi32(integer, times(tens, 10)), 24))));
+      // The blank columns before the first digit, 0 to 4.
+      __m512i lead = _mm512_setzero_si512();
+      const __m512i one = _mm512_set1_epi32(1);
+      for (int power : {1000, 100, 10})
+        lead =
+            _mm512_mask_add_epi32(lead, _mm512_cmplt_epi32_mask(integer, _mm512_set1_epi32(power)),
+                                  lead, one);
+      if (f2c)
+        lead = _mm512_mask_add_epi32(lead, _mm512_cmpeq_epi32_mask(integer, _mm512_setzero_si512()),
+                                     lead, one);
+      const __m512i lead_bits = _mm512_slli_epi32(lead, 3);
+      // vpsllvd shifts a count of 32 to zero: all four columns blank.
+      const __m512i kept = _mm512_sllv_epi32(_mm512_set1_epi32(-1), lead_bits);
+      const __m512i blanked =
+          _mm512_or_si512(_mm512_and_si512(digits, kept),
+                          _mm512_andnot_si512(kept, _mm512_set1_epi32(0x20202020)));
+      // ' ' + 13 is '-', in the column before the first digit.
+      const __m512i head =
+          _mm512_mask_add_epi32(blanked, sign, blanked,
+                                _mm512_sllv_epi32(_mm512_set1_epi32(0x0d),
+                                                  _mm512_sub_epi32(lead_bits,
+                                                                   _mm512_set1_epi32(8))));
+      // The decimals' digits d1 d2 (high) and d3 d4 d5 (low).
+      const __m512i d1 = _mm512_srli_epi32(_mm512_mullo_epi32(high, _mm512_set1_epi32(205)), 11);
+      const __m512i d2 = _mm512_sub_epi32(high, _mm512_mullo_epi32(d1, _mm512_set1_epi32(10)));
+      const __m512i d3 = _mm512_srli_epi32(_mm512_mullo_epi32(low, _mm512_set1_epi32(41)), 12);
+      const __m512i rest = _mm512_sub_epi32(low, _mm512_mullo_epi32(d3, _mm512_set1_epi32(100)));
+      const __m512i d4 = _mm512_srli_epi32(_mm512_mullo_epi32(rest, _mm512_set1_epi32(205)), 11);
+      const __m512i d5 = _mm512_sub_epi32(rest, _mm512_mullo_epi32(d4, _mm512_set1_epi32(10)));
+      // Columns 5-8, ".ddd", and 9-10, "dd", column 5 or 9 the lowest byte.
+      const __m512i middle =
+          _mm512_add_epi32(_mm512_set1_epi32(0x3030302e),
+                           _mm512_or_si512(_mm512_slli_epi32(d1, 8),
+                                           _mm512_or_si512(_mm512_slli_epi32(d2, 16),
+                                                           _mm512_slli_epi32(d3, 24))));
+      const __m512i tail = _mm512_add_epi32(_mm512_set1_epi32(0x3030),
+                                            _mm512_or_si512(d4, _mm512_slli_epi32(d5, 8)));
+      const int length = kWidth * count;
+      for (int chunk = 0; chunk < 3 && 64 * chunk < length; ++chunk) {
+        const __m512i pair_index = _mm512_loadu_si512(sixteen_field_layout.pair_index[chunk]);
+        const __m512i tail_index = _mm512_loadu_si512(sixteen_field_layout.tail_index[chunk]);
+        __m512i text = _mm512_permutex2var_epi8(head, pair_index, middle);
+        text = _mm512_mask_permutexvar_epi8(text, sixteen_field_layout.tail_bytes[chunk],
+                                            tail_index, tail);
+        const int left = length - 64 * chunk;
+        const __mmask64 store = left >= 64 ? ~__mmask64{0} : (__mmask64{1} << left) - 1;
+        _mm512_mask_storeu_epi8(out + 64 * chunk, store, text);
+      }
+      return true;
+    }
+  }
+  bool numbers = true;
+  for (int k = 0; k < count; ++k) numbers &= f10_5(out + kWidth * k, values[k], dialect);
+  return numbers;
+}
+
+#pragma GCC diagnostic pop
+
+bool has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") != 0 &&
+                          __builtin_cpu_supports("avx512bw") != 0 &&
+                          __builtin_cpu_supports("avx512vbmi") != 0;
+  return has;
+}
 #endif
 
 }  // namespace
 
-bool fast_fields_available() {
+bool field_path_available(FieldPath path) {
+  switch (path) {
+    case FieldPath::scalar:
+    case FieldPath::best: return true;
 #ifdef SOLWAVE_F10_5_AVX2
-  return has_avx2();
+    case FieldPath::avx2: return has_avx2();
+    case FieldPath::avx512: return has_avx512();
 #else
-  return false;
+    case FieldPath::avx2:
+    case FieldPath::avx512: return false;
 #endif
+  }
+  return false;
 }
 
-bool write_f10_5_fields(char* out, std::span<const float> values, Dialect dialect, bool fast) {
+FieldPath best_field_path() {
+  if (field_path_available(FieldPath::avx512)) return FieldPath::avx512;
+  if (field_path_available(FieldPath::avx2)) return FieldPath::avx2;
+  return FieldPath::scalar;
+}
+
+bool write_f10_5_fields(char* out, std::span<const float> values, Dialect dialect, FieldPath path) {
+  static const FieldPath best = best_field_path();
+  if (path == FieldPath::best || !field_path_available(path)) path = best;
   bool numbers = true;
   std::size_t at = 0;
 #ifdef SOLWAVE_F10_5_AVX2
-  if (fast && has_avx2())
-    for (; at + 8 <= values.size(); at += 8)
-      numbers &= eight_fields_avx2(out + kWidth * at, values.data() + at, dialect);
-#else
-  (void)fast;
+  if (path == FieldPath::avx512) {
+    for (; at < values.size(); at += 16) {
+      const int count = static_cast<int>(std::min<std::size_t>(16, values.size() - at));
+      numbers &= sixteen_fields_avx512(out + kWidth * at, values.data() + at, count, dialect);
+    }
+  } else if (path == FieldPath::avx2) {
+    for (; at < values.size(); at += 8) {
+      const int count = static_cast<int>(std::min<std::size_t>(8, values.size() - at));
+      numbers &= eight_fields_avx2(out + kWidth * at, values.data() + at, count, dialect);
+    }
+  }
 #endif
   for (; at < values.size(); ++at) numbers &= f10_5(out + kWidth * at, values[at], dialect);
   return numbers;

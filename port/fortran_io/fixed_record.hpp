@@ -33,14 +33,19 @@ inline constexpr int f10_5_room = 32;
 // f10_5_room characters; those after the field may be clobbered). Returns
 // whether it printed as a number: false for NaN, Infinity and asterisks.
 bool write_f10_5(char* out, float value, Dialect dialect);
+// The ways write_f10_5_fields makes its fields: one by one, eight at a
+// time in AVX2, sixteen at a time in AVX-512 (with VBMI, for the text's
+// bytes), or the best of those the processor has (best_field_path()).
+// All print the text of write_f10_5, byte for byte.
+enum class FieldPath { scalar, avx2, avx512, best };
+bool field_path_available(FieldPath path);
+FieldPath best_field_path();
 // The fields of values (at most ten: one record) at out, with room for
 // f10_5_room characters past the last, the text of write_f10_5 for each;
-// whether all printed as numbers. With fast, eight fields at a time in
-// AVX2 where the processor has it (fast_fields_available()); without, one
-// by one, as write_f10_5.
+// whether all printed as numbers. A path the processor lacks is taken as
+// best.
 bool write_f10_5_fields(char* out, std::span<const float> values, Dialect dialect,
-                        bool fast = true);
-bool fast_fields_available();
+                        FieldPath path = FieldPath::best);
 }  // namespace detail
 
 }  // namespace solwave::fio

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdint>
 #include <limits>
@@ -229,33 +230,47 @@ TEST(FixedRecord, FieldSaysWhetherItPrintedANumber) {
   }
 }
 
-// Checks write_f10_5_fields (eight at a time in AVX2 where the processor
-// has it) on the values in groups of every count up to a record's ten,
-// against the general path field by field, and its number flag.
-void check_fields(const std::vector<float>& values, Dialect dialect) {
+// Checks write_f10_5_fields by path on the values in groups of every count
+// up to a record's ten, against the general path field by field, and its
+// number flag; the columns past the group's must be left as they were.
+void check_fields(const std::vector<float>& values, Dialect dialect, detail::FieldPath path) {
   for (std::size_t at = 0; at < values.size(); at += 10) {
-    for (std::size_t count : {std::size_t{10}, std::size_t{8}, std::size_t{9}, std::size_t{3}}) {
+    for (std::size_t count :
+         {std::size_t{10}, std::size_t{8}, std::size_t{9}, std::size_t{3}, std::size_t{1}}) {
       count = std::min(count, values.size() - at);
       char out[10 * 10 + detail::f10_5_room];
+      std::memset(out, '#', sizeof out);
       const std::span<const float> group(values.data() + at, count);
-      const bool numbers = detail::write_f10_5_fields(out, group, dialect);
+      const bool numbers = detail::write_f10_5_fields(out, group, dialect, path);
       bool all = true;
       for (std::size_t k = 0; k < count; ++k) {
         const std::string field(out + 10 * k, 10);
         ASSERT_EQ(field, general_field(group[k], dialect))
             << name(dialect) << " " << std::hexfloat << group[k] << " field " << k << " of "
-            << count;
+            << count << " path " << static_cast<int>(path);
         all &= looks_like_a_number(field);
       }
-      ASSERT_EQ(numbers, all) << name(dialect) << " at " << at << " count " << count;
+      ASSERT_EQ(numbers, all) << name(dialect) << " at " << at << " count " << count << " path "
+                              << static_cast<int>(path);
+      // The vector paths write exactly the group's columns (the scalar one
+      // may clobber past them, within the room).
+      if (path != detail::FieldPath::scalar && numbers) {
+        ASSERT_EQ(out[10 * count], '#') << "count " << count << " path " << static_cast<int>(path);
+      }
     }
   }
 }
 
 TEST(FixedRecord, FieldsAtOnceMatchGeneralPath) {
-  // Say which path this run checks: without AVX2 it is the field-by-field one.
-  std::printf("write_f10_5_fields: %s\n",
-              detail::fast_fields_available() ? "AVX2, eight at a time" : "one by one");
+  // Every path this processor has; say which, as a path it lacks is not
+  // checked here (the exhaustive check names the ones it ran).
+  std::vector<detail::FieldPath> paths;
+  for (detail::FieldPath path :
+       {detail::FieldPath::scalar, detail::FieldPath::avx2, detail::FieldPath::avx512})
+    if (detail::field_path_available(path)) paths.push_back(path);
+  std::printf("write_f10_5_fields: scalar%s%s\n",
+              detail::field_path_available(detail::FieldPath::avx2) ? ", AVX2" : "",
+              detail::field_path_available(detail::FieldPath::avx512) ? ", AVX-512" : "");
   std::mt19937 random(8);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   std::vector<float> table, bits, mixed;
@@ -269,11 +284,13 @@ TEST(FixedRecord, FieldsAtOnceMatchGeneralPath) {
   mixed = table;
   for (std::size_t i = 0; i < mixed.size(); i += 1 + random() % 23)
     mixed[i] = edges[random() % edges.size()];
-  for (Dialect dialect : kDialects) {
-    check_fields(edges, dialect);
-    check_fields(table, dialect);
-    check_fields(bits, dialect);
-    check_fields(mixed, dialect);
+  for (detail::FieldPath path : paths) {
+    for (Dialect dialect : kDialects) {
+      check_fields(edges, dialect, path);
+      check_fields(table, dialect, path);
+      check_fields(bits, dialect, path);
+      check_fields(mixed, dialect, path);
+    }
   }
 }
 
