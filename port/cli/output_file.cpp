@@ -78,6 +78,7 @@ OutputFile::OutputFile(const std::string& path, const std::vector<std::string>& 
       }
     }
   }
+  device_ = exists && (S_ISCHR(status.st_mode) || S_ISBLK(status.st_mode));
   if (path == "-") {
     fd_ = STDOUT_FILENO;
     regular_ = false;  // the shell opened it: never emptied or locked here

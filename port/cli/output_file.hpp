@@ -85,6 +85,9 @@ class OutputFile {
   void close(bool complete);
 
   bool written() const { return started_; }
+  // Whether the output is a device (/dev/null, a terminal), not a file, a
+  // pipe or a socket.
+  bool device() const { return device_; }
 
   // The stdio cookie's write: public for the C callback.
   long write_bytes(const char* data, std::size_t size);
@@ -98,6 +101,7 @@ class OutputFile {
   int fd_ = -1;
   bool owns_fd_ = false;
   bool regular_ = false;
+  bool device_ = false;
   bool started_ = false;
   std::FILE* file_ = nullptr;
   std::string partial_;        // a record whose '\n' has not come yet

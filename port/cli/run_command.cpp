@@ -183,10 +183,13 @@ int run_command(const RunOptions& options) {
     // The filter and the printer write to the output: they end (this block)
     // before it is closed below, so that neither touches a closed FILE.
     fio::CarriageFilter carriage(output->file(), options.carriage_asa);
-    // Written by a thread of its own where there is a second processor:
-    // the printout is written while the next records are made.
+    // Written by a thread of its own where there is a second processor, so
+    // that the next records are made while the kernel takes the last ones:
+    // to a file, a pipe, a socket. Not to a device: there (/dev/null, a
+    // terminal) writing costs the run little and the thread more than it
+    // saves (docs/performance.md, "The writer thread").
     fio::Printer printer(options.dialect, carriage.file(),
-                         core::WorkerPool::hardware_threads() > 1);
+                         !output->device() && core::WorkerPool::hardware_threads() > 1);
     // Under --carriage asa the last line's end waits for the next record, so
     // a signal while the deck is read still goes by the flag.
     RunWatch watch(deck->name(), printer, *output, !options.carriage_asa);

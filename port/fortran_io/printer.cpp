@@ -11,9 +11,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "edit_output.hpp"
 #include "printer_writer.hpp"
@@ -24,11 +29,46 @@ namespace {
 // Records are passed to the FILE* in blocks of about this size, so that a
 // long printout takes one write per block (bench/compare times the choice).
 constexpr std::size_t flush_threshold = 1 << 16;
-// The writer thread's blocks: as small as the synchronous ones, so that a
-// block is still in the cache when the thread writes it (docs/performance.md:
-// blocks of 256 KiB, 1 MiB and 4 MiB took more CPU time to a file and to a
-// pipe alike).
+// The writer thread's blocks: as small as the synchronous ones (blocks of
+// 256 KiB, 1 MiB and 4 MiB took more CPU time to a file and to a pipe
+// alike: docs/performance.md).
 constexpr std::size_t background_threshold = 1 << 16;
+
+// Copies n bytes to a block the writer thread will write, with
+// non-temporal stores where there are (SSE2, every x86-64): the bytes go to
+// memory without taking the block's lines into this processor's cache. A
+// block comes back from the thread with its lines in the other processor's
+// cache, where the kernel read them; storing into them the ordinary way
+// took each line back across, which cost more than the thread saved
+// (docs/performance.md, "The writer thread"). The records themselves are
+// made in a buffer that never leaves this thread.
+void copy_to_block(char* to, const char* from, std::size_t n) {
+#if defined(__SSE2__)
+  // Up to a 16-byte boundary of to, then 64 bytes a step, then the rest.
+  std::size_t head = (16 - (reinterpret_cast<std::uintptr_t>(to) & 15)) & 15;
+  head = std::min(head, n);
+  std::memcpy(to, from, head);
+  to += head;
+  from += head;
+  n -= head;
+  for (; n >= 64; n -= 64, to += 64, from += 64) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(from));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 16));
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 32));
+    const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 48));
+    _mm_stream_si128(reinterpret_cast<__m128i*>(to), a);
+    _mm_stream_si128(reinterpret_cast<__m128i*>(to + 16), b);
+    _mm_stream_si128(reinterpret_cast<__m128i*>(to + 32), c);
+    _mm_stream_si128(reinterpret_cast<__m128i*>(to + 48), d);
+  }
+  std::memcpy(to, from, n);
+  // Non-temporal stores are weakly ordered: all of them before the block
+  // is handed over.
+  _mm_sfence();
+#else
+  std::memcpy(to, from, n);
+#endif
+}
 
 OutputError write_failure(int code) {
   return OutputError(
@@ -90,7 +130,7 @@ const std::string& Printer::text() const {
 
 char* Printer::record_space(std::size_t n) {
   // With a FILE* this grows buffer_ only for a record longer than the room
-  // a block is kept at, or in a block that came back empty from the writer.
+  // a block is kept at.
   if (buffer_.size() - used_ < n + 1)
     buffer_.resize(out_ ? std::max(used_ + n + 1, block_room(threshold_)) : used_ + n + 1);
   return buffer_.data() + used_;
@@ -112,16 +152,23 @@ void Printer::pass_on() {
     flush();
     return;
   }
-  // buffer_ comes back as a block the thread has written, or empty.
-  const int code = writer_->hand(buffer_, used_);
+  const int code = hand_to_writer();
   used_ = 0;
   if (code) throw write_failure(code);
+}
+
+int Printer::hand_to_writer() {
+  if (used_ == 0) return 0;
+  // block_ comes back as a block the thread has written, or empty.
+  if (block_.size() < used_) block_.resize(std::max(used_, block_room(threshold_)));
+  copy_to_block(block_.data(), buffer_.data(), used_);
+  return writer_->hand(block_, used_);
 }
 
 void Printer::flush() {
   if (!out_) return;  // the printout stays in buffer_ for text()
   if (writer_) {
-    writer_->hand(buffer_, used_);
+    hand_to_writer();  // a failure is the one wait() returns
     used_ = 0;
     if (const int code = writer_->wait()) throw write_failure(code);
     return;

@@ -42,7 +42,9 @@ class RecordObserver {
 // With background true (and a FILE*), the blocks are written to the FILE by
 // a thread of the Printer's own (printer_writer.hpp), so that writing them
 // overlaps making the next records: the blocks in the order they were
-// made, the FILE touched by that thread alone until flush() returns. A
+// made, each a copy of the records (made on the caller's thread, in a
+// buffer that stays there), the FILE touched by that thread alone until
+// flush() returns. A
 // failed write is thrown as OutputError by the next write_record() or
 // flush(); blocks after it are dropped, never written.
 class Printer {
@@ -69,6 +71,8 @@ class Printer {
 
  private:
   void pass_on();  // the buffer to the FILE, or to the writer thread
+  // A copy of the buffer to the writer thread (as BlockWriter::hand).
+  int hand_to_writer();
 
   Dialect dialect_;
   std::FILE* out_;
@@ -77,7 +81,10 @@ class Printer {
   // it without growing it; without one, buffer_ is the printout, used_ long.
   std::string buffer_;
   std::size_t used_ = 0;
-  std::size_t threshold_ = 0;      // with a FILE*: a block this full is passed on
+  std::size_t threshold_ = 0;  // with a FILE*: a block this full is passed on
+  // With background: the block being handed to the writer thread, a copy
+  // of buffer_ (buffer_ stays with this thread, in its cache).
+  std::string block_;
   mutable std::string unwritten_;  // for text() with a FILE*
   RecordObserver* observer_ = nullptr;
   std::unique_ptr<BlockWriter> writer_;  // with background

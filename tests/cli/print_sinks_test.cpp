@@ -1,5 +1,6 @@
 // A long printout (N = 510, a table every step: many of the printer's
-// blocks, written by its writer thread) to each place a printout goes: the
+// blocks, written by its writer thread into a pipe, by the run itself to a
+// file) to each place a printout goes: the
 // same bytes as the gfortran build of the program through -o FILE, a
 // redirected standard output and a pipe; a full disk, a closed pipe and a
 // signal in the middle of it.
@@ -122,16 +123,23 @@ TEST(PrintSinks, AClosedPipeEndsItQuietly) {
   EXPECT_EQ(o.err, "");
 }
 
-// SIGTERM while the writer thread is busy: whole records, the start of the
-// printout, and the process dies of the signal.
-TEST(PrintSinks, ASignalMidRunLeavesWholeRecords) {
+// SIGTERM in the middle of a long printout, to a file (written by the run)
+// or into a FIFO (by the writer thread, while the run makes the next
+// records): whole records, the start of the printout, and the process dies
+// of the signal.
+void expect_a_signal_leaves_whole_records(bool fifo) {
   const std::string deck = long_deck(".0001", 99999);  // about 500 MB if not cut
-  const std::string out = dir() + "/cut.lst";
+  const std::string out = dir() + (fifo ? "/cut-fifo.lst" : "/cut.lst");
+  const std::string target = fifo ? dir() + "/printout.fifo" : out;
   std::filesystem::remove(out);
+  std::filesystem::remove(target);
+  // Into the FIFO, cat copies the printout to out.
+  const std::string reader =
+      fifo ? "mkfifo " + target + "; cat " + target + " > " + out + " & reader=$!; " : "";
   const CommandOutcome o = run_shell(
-      "(" + kSolwave + " run -o " + out + " " + deck + " & pid=$!; " + "while [ \"$(stat -c %s " +
-      out + " 2>/dev/null || echo 0)\" -lt 3000000 ]; do sleep 0.01; done; " +
-      "kill -TERM $pid; wait $pid; echo $?)");
+      "(" + reader + kSolwave + " run -o " + target + " " + deck + " & pid=$!; " +
+      "while [ \"$(stat -c %s " + out + " 2>/dev/null || echo 0)\" -lt 3000000 ]; do sleep 0.01; " +
+      "done; kill -TERM $pid; wait $pid; echo $?" + (fifo ? "; wait $reader" : "") + ")");
   EXPECT_EQ(o.out, "143\n") << o.err;
   const std::string cut = read_file(out);
   ASSERT_GE(cut.size(), 3000000u);
@@ -144,6 +152,12 @@ TEST(PrintSinks, ASignalMidRunLeavesWholeRecords) {
   const std::string last = cut.substr(cut.rfind('\n', cut.size() - 2) + 1);
   EXPECT_TRUE(last.size() == 101 || last.size() % 10 == 1 || last.rfind(" TIMESTEP=", 0) == 0)
       << last;
+}
+
+TEST(PrintSinks, ASignalMidRunLeavesWholeRecords) { expect_a_signal_leaves_whole_records(false); }
+
+TEST(PrintSinks, ASignalMidRunIntoAFifoLeavesWholeRecords) {
+  expect_a_signal_leaves_whole_records(true);
 }
 
 }  // namespace
