@@ -79,6 +79,21 @@ void BlowupWatch::record(std::string_view record, fio::RecordContent content) {
   }
 }
 
+void BlowupWatch::records(std::string_view text, std::size_t count, std::uint64_t not_numbers) {
+  // Records of numbers in a table: whole fields of F10.5 (the printer's
+  // table makes no other), counted without reading them.
+  if (not_numbers == 0 && in_table_ && !csv_) {
+    values_ += static_cast<long>((text.size() - count) / kField);
+    return;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t end = text.find('\n');
+    record(text.substr(0, end),
+           (not_numbers >> k & 1) != 0 ? fio::RecordContent::text : fio::RecordContent::numbers);
+    text.remove_prefix(end + 1);
+  }
+}
+
 void BlowupWatch::table_record(std::string_view record, fio::RecordContent content) {
   // A record of the table is whole fields of F10.5; anything else (an
   // energy line, the page eject "1") ends it.

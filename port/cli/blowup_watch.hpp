@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <cstdint>
 #include <string_view>
 
 #include "fortran_io/printer.hpp"
@@ -21,6 +22,9 @@ class BlowupWatch {
  public:
   explicit BlowupWatch(std::string deck_name) : deck_name_(std::move(deck_name)) {}
   void record(std::string_view record, fio::RecordContent content = fio::RecordContent::text);
+  // count records, each ended by '\n' in text, bit k of not_numbers as
+  // fio::RecordObserver::records has it: as record() on each in turn.
+  void records(std::string_view text, std::size_t count, std::uint64_t not_numbers);
   int warnings() const { return warnings_; }
 
  private:

@@ -79,11 +79,11 @@ class RunWatch : public fio::RecordObserver, public DeckWaiter {
 
   void record(std::string_view record, fio::RecordContent content) override {
     blowups_.record(record, content);
-    if (termination_signal()) throw Interrupted{};
-    // A write that failed (a full disk) ends the run here, not at its end.
-    if (output_.error())
-      throw fio::OutputError(
-          fmt::format("cannot write the printout: {}", std::strerror(output_.error())));
+    after_records();
+  }
+  void records(std::string_view text, std::size_t count, std::uint64_t not_numbers) override {
+    blowups_.records(text, count, not_numbers);
+    after_records();
   }
   void before_read() override {
     printer_.flush();
@@ -93,6 +93,14 @@ class RunWatch : public fio::RecordObserver, public DeckWaiter {
   void after_read() override { set_safe_to_die(false); }
 
  private:
+  void after_records() {
+    if (termination_signal()) throw Interrupted{};
+    // A write that failed (a full disk) ends the run here, not at its end.
+    if (output_.error())
+      throw fio::OutputError(
+          fmt::format("cannot write the printout: {}", std::strerror(output_.error())));
+  }
+
   BlowupWatch blowups_;
   fio::Printer& printer_;
   const OutputFile& output_;

@@ -490,26 +490,45 @@ bool write_field(char* out, Real value, Dialect dialect) {
   }
 }
 
+// The records are made a batch at a time, up to 64 (a word of the
+// observer's not_numbers), and the printer's observer is told of a batch at
+// once: a call per record had cost as much as the formatting of its fields.
+constexpr std::size_t kBatch = 64;
+constexpr std::size_t kRecordRoom = detail::kFields * detail::kWidth + 1;  // and its '\n'
+
 template <class Real>
 void print_records(Printer& printer, std::span<const Real> values) {
   const Dialect dialect = printer.dialect();
+  // Ten values a record, the last holding what is left; an empty list
+  // prints one empty record.
+  std::size_t records =
+      std::max<std::size_t>(1, (values.size() + detail::kFields - 1) / detail::kFields);
   std::size_t at = 0;
-  do {
-    const std::size_t count = std::min<std::size_t>(detail::kFields, values.size() - at);
-    // Straight into the printer's block: ten fields, and room for the last
-    // field's edit to write past its ten columns.
-    char* record = printer.record_space(detail::kFields * detail::kWidth + detail::f10_5_room);
-    bool numbers = true;
-    if constexpr (std::is_same_v<Real, float>) {
-      numbers = detail::write_f10_5_fields(record, values.subspan(at, count), dialect);
-    } else {
-      for (std::size_t i = 0; i < count; ++i)
-        numbers &= write_field(record + i * detail::kWidth, values[at + i], dialect);
+  while (records > 0) {
+    const std::size_t batch = std::min(kBatch, records);
+    // Straight into the printer's block: the batch's records, and room for
+    // the last field's edit to write past its ten columns.
+    char* const begin = printer.record_space(batch * kRecordRoom + detail::f10_5_room);
+    char* out = begin;
+    std::uint64_t not_numbers = 0;
+    for (std::size_t k = 0; k < batch; ++k) {
+      const std::size_t count = std::min<std::size_t>(detail::kFields, values.size() - at);
+      bool numbers = count > 0;
+      if constexpr (std::is_same_v<Real, float>) {
+        numbers &= detail::write_f10_5_fields(out, values.subspan(at, count), dialect);
+      } else {
+        for (std::size_t i = 0; i < count; ++i)
+          numbers &= write_field(out + i * detail::kWidth, values[at + i], dialect);
+      }
+      // After the fields: an edit may have written past its columns.
+      out += count * detail::kWidth;
+      *out++ = '\n';
+      not_numbers |= std::uint64_t{!numbers} << k;
+      at += count;
     }
-    printer.take_record(count * detail::kWidth,
-                        numbers && count > 0 ? RecordContent::numbers : RecordContent::text);
-    at += count;
-  } while (at < values.size());
+    printer.take_records(static_cast<std::size_t>(out - begin), batch, not_numbers);
+    records -= batch;
+  }
 }
 
 }  // namespace

@@ -147,6 +147,23 @@ void Printer::take_record(std::size_t length, RecordContent content) {
   if (out_ && used_ >= threshold_) pass_on();
 }
 
+void Printer::take_records(std::size_t bytes, std::size_t count, std::uint64_t not_numbers) {
+  const std::string_view text(buffer_.data() + used_, bytes);
+  used_ += bytes;
+  if (!out_) buffer_.resize(used_);
+  if (observer_) observer_->records(text, count, not_numbers);
+  if (out_ && used_ >= threshold_) pass_on();
+}
+
+void RecordObserver::records(std::string_view text, std::size_t count, std::uint64_t not_numbers) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t end = text.find('\n');
+    record(text.substr(0, end),
+           (not_numbers >> k & 1) != 0 ? RecordContent::text : RecordContent::numbers);
+    text.remove_prefix(end + 1);
+  }
+}
+
 void Printer::pass_on() {
   if (!writer_) {
     flush();

@@ -2,6 +2,7 @@
 // records, and the sink the records go to.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +35,10 @@ class RecordObserver {
   virtual ~RecordObserver() = default;
   // record without its '\n'.
   virtual void record(std::string_view record, RecordContent content) = 0;
+  // count records at once (at most 64), each ended by '\n' in text; bit k
+  // of not_numbers is set when record k is not vouched for (text), clear
+  // when it holds numbers. By default each is shown to record() in turn.
+  virtual void records(std::string_view text, std::size_t count, std::uint64_t not_numbers);
 };
 
 // Collects records, each ended by '\n'. With a FILE* it writes through a
@@ -62,6 +67,11 @@ class Printer {
   // else may be done with the Printer between the two.
   char* record_space(std::size_t n);
   void take_record(std::size_t length, RecordContent content = RecordContent::text);
+  // Records made in place in the room of record_space(), each ended by
+  // '\n' by the caller: takes the first bytes of it as count whole records
+  // (at most 64), as take_record would one by one, and tells the observer
+  // of them at once (RecordObserver::records, not_numbers as there).
+  void take_records(std::size_t bytes, std::size_t count, std::uint64_t not_numbers);
   // Writes out everything so far and waits until it is written; throws
   // OutputError.
   void flush();
