@@ -80,9 +80,12 @@ void BlowupWatch::record(std::string_view record, fio::RecordContent content) {
 }
 
 void BlowupWatch::records(std::string_view text, std::size_t count, std::uint64_t not_numbers) {
-  // Records of numbers in a table: whole fields of F10.5 (the printer's
-  // table makes no other), counted without reading them.
-  if (not_numbers == 0 && in_table_ && !csv_) {
+  // Records of a table that hold numbers, or any once the run has been
+  // warned of: counted without reading them. The printer's table makes only
+  // records of whole fields of F10.5, but for an empty table's one empty
+  // record (a batch of one, text "\n"), which ends the table as in
+  // table_record.
+  if (in_table_ && !csv_ && (not_numbers == 0 || warned_) && text.size() > count) {
     values_ += static_cast<long>((text.size() - count) / kField);
     return;
   }
