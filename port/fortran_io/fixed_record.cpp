@@ -319,7 +319,7 @@ struct Split16 {
 // triples, below 1000: x / 10 = (x * 205) >> 11, x / 100 = (x * 41) >> 12;
 // for the integer part, below 10^4: x / 10 = (x * 6554) >> 16, x / 100 =
 // (x * 5243) >> 19, x / 1000 = (x * 8389) >> 23, each exact on its range,
-// checked exhaustively by the tests); then the columns put in their places by byte permutations
+// which the exhaustive check of every float meets whole); then the columns put in their places by byte permutations
 // (AVX-512 VBMI) and stored with a mask, so that exactly the count fields'
 // columns are written. A group holding a value f10_5 does not print as a
 // number goes to f10_5 whole, as in eight_fields_avx2.
