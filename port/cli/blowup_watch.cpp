@@ -89,12 +89,7 @@ void BlowupWatch::records(std::string_view text, std::size_t count, std::uint64_
     values_ += static_cast<long>((text.size() - count) / kField);
     return;
   }
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t end = text.find('\n');
-    record(text.substr(0, end),
-           (not_numbers >> k & 1) != 0 ? fio::RecordContent::text : fio::RecordContent::numbers);
-    text.remove_prefix(end + 1);
-  }
+  fio::RecordObserver::records(text, count, not_numbers);
 }
 
 void BlowupWatch::table_record(std::string_view record, fio::RecordContent content) {

@@ -10,21 +10,22 @@
 // counted, not read: its text would say the same.
 #pragma once
 
-#include <string>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "fortran_io/printer.hpp"
 
 namespace solwave::cli {
 
-class BlowupWatch {
+class BlowupWatch : public fio::RecordObserver {
  public:
   explicit BlowupWatch(std::string deck_name) : deck_name_(std::move(deck_name)) {}
-  void record(std::string_view record, fio::RecordContent content = fio::RecordContent::text);
-  // count records, each ended by '\n' in text, bit k of not_numbers as
-  // fio::RecordObserver::records has it: as record() on each in turn.
-  void records(std::string_view text, std::size_t count, std::uint64_t not_numbers);
+  void record(std::string_view record, fio::RecordContent content) override;
+  // A batch of a table's records is counted without being read when it is
+  // vouched for or the run was warned of; any other goes to record() one
+  // by one, as fio::RecordObserver::records does.
+  void records(std::string_view text, std::size_t count, std::uint64_t not_numbers) override;
   int warnings() const { return warnings_; }
 
  private:

@@ -248,7 +248,6 @@ bool has_avx2() {
   return has;
 }
 
-#define SOLWAVE_F10_5_AVX512 1
 // The bytes of a group of up to sixteen fields, as the AVX-512 path
 // assembles them: output byte p is column p % 10 of field k = p / 10, and
 // comes from one of three vectors of sixteen 32-bit lanes, lane k of each
@@ -319,9 +318,9 @@ struct Split16 {
 // triples, below 1000: x / 10 = (x * 205) >> 11, x / 100 = (x * 41) >> 12;
 // for the integer part, below 10^4: x / 10 = (x * 6554) >> 16, x / 100 =
 // (x * 5243) >> 19, x / 1000 = (x * 8389) >> 23, each exact on its range,
-// which the exhaustive check of every float meets whole); then the columns put in their places by byte permutations
-// (AVX-512 VBMI) and stored with a mask, so that exactly the count fields'
-// columns are written. A group holding a value f10_5 does not print as a
+// which the exhaustive check of every float meets whole); then the columns
+// put in their places by byte permutations (AVX-512 VBMI) and stored with a
+// mask, so that exactly the count fields' columns are written. A group holding a value f10_5 does not print as a
 // number goes to f10_5 whole, as in eight_fields_avx2.
 [[SOLWAVE_AVX512_TARGET]] bool sixteen_fields_avx512(char* out, const float* values, int count,
                                                      Dialect dialect) {

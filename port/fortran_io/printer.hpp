@@ -49,9 +49,8 @@ class RecordObserver {
 // overlaps making the next records: the blocks in the order they were
 // made, each a copy of the records (made on the caller's thread, in a
 // buffer that stays there), the FILE touched by that thread alone until
-// flush() returns. A
-// failed write is thrown as OutputError by the next write_record() or
-// flush(); blocks after it are dropped, never written.
+// flush() returns. A failed write is thrown as OutputError by the next
+// write_record() or flush(); blocks after it are dropped, never written.
 class Printer {
  public:
   explicit Printer(Dialect dialect, std::FILE* out = nullptr, bool background = false);
