@@ -13,9 +13,12 @@ endif()
 option(SOLWAVE_REQUIRE_REFERENCES
   "fail the configuration where a test would skip for a missing tool" ${solwave_in_ci})
 
-# add_solwave_test(NAME SOURCES... LIBS ...): one GoogleTest executable.
+# add_solwave_test(NAME SOURCES... LIBS ... [SLOW FILTER]): one GoogleTest
+# executable. SLOW labels "slow" the tests that match FILTER (a gtest filter:
+# patterns separated by ':', "*" for all), so that `ctest -LE slow`, the
+# edit-build-test loop, leaves them out (docs/testing.md); CI runs them all.
 function(add_solwave_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   # SOLWAVE_REQUIRE_REFERENCES: support/missing_tool.hpp fails, rather
@@ -29,7 +32,16 @@ function(add_solwave_test name)
     SOLWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SOLWAVE_REQUIRE_REFERENCES=${require})
   # tests/support/files.hpp and the other headers shared between folders.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(NOT T_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  else()
+    if(NOT T_SLOW STREQUAL "*")
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
+        TEST_LIST ${name}_FAST)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
+      TEST_LIST ${name}_SLOW PROPERTIES LABELS slow)
+  endif()
 endfunction()
 
 add_subdirectory(program)

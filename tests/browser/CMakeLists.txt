@@ -29,3 +29,5 @@ foreach(page Figure6 Figure4Overlay LongRun)
 endforeach()
 # The frame rate is measured: alone, not beside other tests.
 set_tests_properties(Browser.LongRun PROPERTIES RUN_SERIAL TRUE)
+# Over five seconds each: out of the quick loop (ctest -LE slow).
+set_tests_properties(Browser.LongRun Browser.Figure6 PROPERTIES LABELS slow)

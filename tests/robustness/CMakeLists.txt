@@ -12,10 +12,10 @@ add_solwave_test(robustness_external_reads_test SOURCES external_reads_test.cpp 
 add_solwave_test(robustness_bad_input_test SOURCES bad_input_test.cpp LIBS solwave_robust_support)
 # Every deck cut at every card; one cut at every byte, against gfortran.
 add_solwave_test(robustness_truncation_test SOURCES truncation_test.cpp
-  LIBS solwave_robust_support)
+  LIBS solwave_robust_support SLOW *)
 # Seeded broken decks against the gfortran build.
 add_solwave_test(robustness_broken_crosscheck_test SOURCES broken_crosscheck_test.cpp
-  LIBS solwave_robust_support)
+  LIBS solwave_robust_support SLOW *)
 # The command: decks that are not files of cards, output that fails.
 add_solwave_test(robustness_cli_faults_test SOURCES cli_faults_test.cpp
   LIBS solwave_robust_support)
@@ -28,7 +28,8 @@ if(NOT VALGRIND_PROGRAM)
   set(VALGRIND_PROGRAM "")
   message(STATUS "valgrind missing: the memcheck tests will skip")
 endif()
-add_solwave_test(robustness_memcheck_test SOURCES memcheck_test.cpp LIBS solwave_test_command)
+add_solwave_test(robustness_memcheck_test SOURCES memcheck_test.cpp LIBS solwave_test_command
+  SLOW *)
 add_dependencies(robustness_memcheck_test solwave)
 target_compile_definitions(robustness_memcheck_test PRIVATE
   SOLWAVE_BINARY="$<TARGET_FILE:solwave>" SOLWAVE_VALGRIND="${VALGRIND_PROGRAM}")
@@ -43,7 +44,7 @@ add_solwave_test(robustness_fuzz_regressions_test SOURCES fuzz_regressions_test.
 # run hardened: messages, out of memory, the output file, signals, slow and
 # endless decks, blow-ups, cards after the STOP, --progress, --threads.
 add_solwave_test(robustness_run_hardening_test SOURCES run_hardening_test.cpp
-  LIBS solwave_robust_support)
+  LIBS solwave_robust_support SLOW OutOfMemory.*:RunOptions.ProgressOnAndOff)
 add_dependencies(robustness_run_hardening_test solwave)
 target_compile_definitions(robustness_run_hardening_test PRIVATE
   SOLWAVE_BINARY="$<TARGET_FILE:solwave>")
