@@ -471,14 +471,28 @@ TEST(RunWarnings, CardsAfterTheStopAreToldAsCheckTellsThem) {
 }
 
 TEST(RunOptions, ProgressOnAndOff) {
+  // The line is shown once a run has stepped for a second
+  // (deck/progress.cpp). The deck runs just over that on this build and
+  // machine, sanitized or not: N = 99999 and a KMAX aimed at 1.3 s from the
+  // time the last try took, until a run with --progress shows the line.
   const std::string deck = dir() + "/progress.deck";
-  // Well over the second after which the line is shown, on an idle machine
-  // too: 5e9 particle-steps, several seconds on a processor of today.
-  write_file(deck, long_deck(99999, 50000, 50000));
-  const CommandOutcome on = sh("run --progress -o /dev/null " + deck);
-  EXPECT_EQ(on.status, 0) << on.err;
+  long kmax = 1000;
+  CommandOutcome on;
+  for (;;) {
+    write_file(deck, long_deck(99999, kmax, kmax));
+    const auto start = std::chrono::steady_clock::now();
+    on = sh("run --progress -o /dev/null " + deck);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    ASSERT_EQ(on.status, 0) << on.err;
+    if (on.err.find('\r') != std::string::npos) break;
+    // A run of three seconds has stepped for more than one: the line is due.
+    ASSERT_LT(took.count(), 3.0) << "KMAX = " << kmax << ": no progress line:\n" << on.err;
+    ASSERT_LT(kmax, 99999) << "the longest deck ran in " << took.count() << " s";
+    kmax = std::min(99999L, std::max(2 * kmax, static_cast<long>(kmax * 1.3 / took.count())));
+  }
   EXPECT_NE(on.err.find("\rsolwave: run 1: timestep "), std::string::npos) << on.err;
-  EXPECT_NE(on.err.find("of 50000 (100%)\n"), std::string::npos) << on.err;
+  EXPECT_TRUE(on.err.ends_with(" of " + std::to_string(kmax) + " (100%)\n")) << on.err;
+  // The same deck, as long: no line unless asked for.
   const CommandOutcome off = sh("run --no-progress -o /dev/null " + deck);
   EXPECT_EQ(off.err.find('\r'), std::string::npos) << off.err;
   // Standard error is no terminal: off by default.
