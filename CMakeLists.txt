@@ -7,6 +7,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# compile_commands.json in the build directory, for editors and clangd,
+# unless turned off (-DCMAKE_EXPORT_COMPILE_COMMANDS=OFF).
+if("${CMAKE_EXPORT_COMPILE_COMMANDS}" STREQUAL "")
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
 
 # Bit-for-bit: REAL arithmetic must be IEEE single precision in the
 # FORTRAN's order on every x86-64, so no contraction into FMA and no
