@@ -1,4 +1,4 @@
-# Benchmarks (README.md, "Performance"). Built by the default build when
+# Benchmarks (docs/performance.md). Built by the default build when
 # Google Benchmark is installed (libbenchmark-dev); no test depends on them
 # and none is timed by ctest.
 #   bench_micro               Fw.d editing and one time step (Google Benchmark)
