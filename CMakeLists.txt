@@ -37,12 +37,16 @@ add_subdirectory(packaging)
 
 # Benchmarks (bench/): built with everything when Google Benchmark is
 # installed; without it only on demand (bench/compare asks for the tools it
-# runs). Nothing else depends on them.
-find_package(benchmark QUIET)
-if(NOT benchmark_FOUND)
-  message(STATUS "Google Benchmark missing (libbenchmark-dev): bench/ is built only on demand")
+# runs). Nothing else depends on them, so the sanitize preset, whose build
+# is for the tests, leaves them out (SOLWAVE_BENCH=OFF).
+option(SOLWAVE_BENCH "add the benchmarks of bench/ to the build" ON)
+if(SOLWAVE_BENCH)
+  find_package(benchmark QUIET)
+  if(NOT benchmark_FOUND)
+    message(STATUS "Google Benchmark missing (libbenchmark-dev): bench/ is built only on demand")
+  endif()
+  add_subdirectory(bench)
 endif()
-add_subdirectory(bench)
 
 # Fuzz targets (fuzz/): a library the robustness tests use; with
 # SOLWAVE_FUZZ (the "fuzz" preset, clang++) also the libFuzzer executables.
