@@ -3,6 +3,9 @@
 # (fuzz/seeds, fuzz/regressions, and decks/ for the deck and card reader
 # targets), and prints the executions each ran. A crash leaves its input in
 # BUILD/fuzz-artifacts/; keep it under fuzz/regressions/TARGET/ once fixed.
+# A libFuzzer process uses one core: as many targets run at once as the
+# machine has cores (SOLWAVE_FUZZ_JOBS=N to say otherwise), each still for
+# SECONDS of its own, so the work per target is that of one at a time.
 #
 #   fuzz/run.sh [BUILD [SECONDS [TARGET...]]]   (default build/fuzz 60, all of them)
 set -euo pipefail
@@ -60,29 +63,43 @@ fi
 
 declare -A max_len=([format]=600 [edit]=64 [card_reader]=4096 [deck]=4096 [printout]=16000
   [punch_spec]=4096 [card_media]=4096)
-status=0
-for target in "${targets[@]}"; do
-  corpus=$build/fuzz-corpus/$target
+# fuzz_target TARGET: runs it, its log to BUILD/fuzz-TARGET.log, and
+# writes its line of the summary to BUILD/fuzz-TARGET.result.
+fuzz_target() {
+  local target=$1 result corpus=$build/fuzz-corpus/$1 log=$build/fuzz-$1.log
   mkdir -p "$corpus"
-  dirs=("$corpus")
+  local dirs=("$corpus") dict=()
   for dir in "$here/seeds/$target" "$here/regressions/$target" "$seeds/$target"; do
     [ -d "$dir" ] && dirs+=("$dir")
   done
-  dict=()
   [ -f "$here/$target.dict" ] && dict=(-dict="$here/$target.dict")
-  log=$build/fuzz-$target.log
   if "$build/fuzz/${target}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -max_len="${max_len[$target]}" -print_final_stats=1 \
       -artifact_prefix="$build/fuzz-artifacts/$target-" "${dict[@]}" "${dirs[@]}" > "$log" 2>&1; then
     result=ok
   else
     result=FAILED
-    status=1
-    tail -40 "$log"
   fi
+  local executions
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  corpus_size=$(ls "$corpus" | wc -l)
   printf '%-12s %s  %s executions in %s s, corpus %s\n' "$target" "$result" \
-    "${executions:-?}" "$seconds" "$corpus_size"
+    "${executions:-?}" "$seconds" "$(ls "$corpus" | wc -l)" > "$build/fuzz-$target.result"
+}
+
+jobs=${SOLWAVE_FUZZ_JOBS:-$(nproc)}
+for target in "${targets[@]}"; do
+  rm -f "$build/fuzz-$target.result"
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  fuzz_target "$target" &
+done
+wait
+status=0
+for target in "${targets[@]}"; do
+  result=$build/fuzz-$target.result
+  if [ ! -f "$result" ] || grep -q ' FAILED ' "$result"; then
+    status=1
+    tail -40 "$build/fuzz-$target.log"
+  fi
+  cat "$result" 2>/dev/null || echo "$target: no result"
 done
 exit $status
