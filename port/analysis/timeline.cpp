@@ -19,12 +19,63 @@ double linear_wave_speed(const RunHeader& run) {
 
 namespace {
 
-std::size_t nearest(const std::vector<TrackedWave>& waves, double x) {
-  std::size_t best = 0;
-  for (std::size_t j = 1; j < waves.size(); ++j)
-    if (std::abs(waves[j].wave.x - x) < std::abs(waves[best].wave.x - x)) best = j;
-  return best;
-}
+// The waves of one timestep by x, for finding the nearest to any x in
+// log time: the nearest is the one of least |x_j - x| of smallest index j,
+// as a walk over them all would find it (those of equal distance stand next
+// to each other in x on either side, since the rounded distance grows with
+// the true one).
+class ByPlace {
+ public:
+  explicit ByPlace(const std::vector<TrackedWave>& waves) {
+    // A NaN x (a printout whose DX is no number) is no wave's nearest, and
+    // makes the first wave everyone's when it is the first's, as in the
+    // walk, whose first distance would then be NaN.
+    first_is_nan_ = !waves.empty() && std::isnan(waves.front().wave.x);
+    for (std::size_t j = 0; j < waves.size(); ++j)
+      if (!std::isnan(waves[j].wave.x)) order_.push_back({waves[j].wave.x, j});
+    std::sort(order_.begin(), order_.end());
+    // Where each run of equal x begins: its smallest index.
+    run_start_.resize(order_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k)
+      run_start_[k] = k > 0 && order_[k].first == order_[k - 1].first ? run_start_[k - 1] : k;
+  }
+
+  std::size_t nearest(double x) const {
+    if (first_is_nan_ || !std::isfinite(x)) return 0;  // every distance NaN or infinite
+    const auto at = std::lower_bound(order_.begin(), order_.end(), std::pair{x, std::size_t{0}});
+    const std::size_t pos = static_cast<std::size_t>(at - order_.begin());
+    double best_distance = std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    auto offer = [&](std::size_t k) {
+      const double d = std::abs(order_[k].first - x);
+      const std::size_t j = order_[run_start_[k]].second;
+      if (d < best_distance || (d == best_distance && j < best)) {
+        best_distance = d;
+        best = j;
+      }
+      return d;
+    };
+    // Rightward from pos, and leftward from pos - 1, one run of equal x at a
+    // time, while the distance stays the least found.
+    for (std::size_t k = pos; k < order_.size();) {
+      if (offer(k) > best_distance) break;
+      std::size_t next = k + 1;
+      while (next < order_.size() && order_[next].first == order_[k].first) ++next;
+      k = next;
+    }
+    for (std::size_t k = pos; k > 0;) {
+      const std::size_t start = run_start_[k - 1];
+      if (offer(start) > best_distance) break;
+      k = start;
+    }
+    return best;
+  }
+
+ private:
+  std::vector<std::pair<double, std::size_t>> order_;
+  std::vector<std::size_t> run_start_;
+  bool first_is_nan_ = false;
+};
 
 bool between(double x, const std::vector<TrackedWave>& waves, const std::vector<std::size_t>& of) {
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -67,16 +118,25 @@ class Tracker {
     }
     std::vector<bool> old_taken(old.size(), false), cur_taken(cur.size(), false);
     std::vector<std::size_t> down(old.size()), up(cur.size());
+    if (!cur.empty()) {
+      const ByPlace places(cur);
+      for (std::size_t i = 0; i < old.size(); ++i) down[i] = places.nearest(old[i].wave.x);
+    }
+    if (!old.empty()) {
+      const ByPlace places(old);
+      for (std::size_t j = 0; j < cur.size(); ++j) up[j] = places.nearest(cur[j].wave.x);
+    }
+    // The earlier waves whose nearest is each later one, and the other way,
+    // in order.
+    std::vector<std::vector<std::size_t>> nearest_of_cur(cur.size()), nearest_of_old(old.size());
     if (!cur.empty())
-      for (std::size_t i = 0; i < old.size(); ++i) down[i] = nearest(cur, old[i].wave.x);
+      for (std::size_t i = 0; i < old.size(); ++i) nearest_of_cur[down[i]].push_back(i);
     if (!old.empty())
-      for (std::size_t j = 0; j < cur.size(); ++j) up[j] = nearest(old, cur[j].wave.x);
+      for (std::size_t j = 0; j < cur.size(); ++j) nearest_of_old[up[j]].push_back(j);
 
     // Mergers: a wave that is the nearest of two or more, between them.
     for (std::size_t j = 0; j < cur.size() && !old.empty(); ++j) {
-      std::vector<std::size_t> into;
-      for (std::size_t i = 0; i < old.size(); ++i)
-        if (down[i] == j) into.push_back(i);
+      const std::vector<std::size_t>& into = nearest_of_cur[j];
       if (into.size() < 2 || !between(cur[j].wave.x, old, into)) continue;
       cur[j].origin = Origin::merge;
       cur[j].merged = true;
@@ -90,8 +150,8 @@ class Tracker {
     for (std::size_t i = 0; i < old.size() && !cur.empty(); ++i) {
       if (old_taken[i] || !old[i].merged) continue;
       std::vector<std::size_t> out;
-      for (std::size_t j = 0; j < cur.size(); ++j)
-        if (up[j] == i && !cur_taken[j]) out.push_back(j);
+      for (std::size_t j : nearest_of_old[i])
+        if (!cur_taken[j]) out.push_back(j);
       if (out.size() < 2 || !between(old[i].wave.x, cur, out)) continue;
       for (std::size_t j : out) {
         cur[j].origin = Origin::separation;

@@ -3,6 +3,7 @@
 find_package(LibXml2 REQUIRED)
 
 add_solwave_test(analysis_wave_finder_test SOURCES wave_finder_test.cpp LIBS solwave_analysis)
+add_solwave_test(analysis_wave_finder_linear_test SOURCES wave_finder_linear_test.cpp LIBS solwave_analysis)
 add_solwave_test(analysis_timeline_test SOURCES timeline_test.cpp LIBS solwave_analysis)
 add_solwave_test(analysis_svg_test SOURCES svg_test.cpp LIBS solwave_analysis LibXml2::LibXml2)
 add_solwave_test(analysis_report_test SOURCES report_test.cpp LIBS solwave_analysis)
