@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <gmpxx.h>
+
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -20,14 +23,148 @@ using printout::Run;
 using printout::Value;
 using Item = PrintoutStream::Item;
 
+// Printed values are decimals, and so is the tolerance: they are compared
+// as decimals, exactly, never as the binary doubles nearest to them (in
+// which 0.23311 - 0.23310 is a little more than 0.00001). Every decimal the
+// program or `run --format csv` prints has at most 17 significant digits,
+// so it is the shortest decimal of the double read from it, which is how
+// it is recovered here.
+Decimal::Decimal(double x) {
+  if (!std::isfinite(x)) return;  // no decimal: the callers compare numbers only
+  // fmt's shortest round trip: "0.2331", "-1e-05", "3.4028235e+38", "120".
+  const std::string text = fmt::format("{}", std::fabs(x));
+  negative = std::signbit(x);
+  exponent = 0;
+  bool point = false;
+  std::size_t i = 0;
+  for (; i < text.size() && text[i] != 'e'; ++i) {
+    if (text[i] == '.') {
+      point = true;
+      continue;
+    }
+    if (!(digits.empty() && text[i] == '0')) digits += text[i];
+    if (point) --exponent;
+  }
+  if (i < text.size()) exponent += std::stoi(text.substr(i + 1));
+  if (digits.empty()) negative = false, exponent = 0;  // 0 and -0 are one zero
+}
+
+std::string Decimal::text(int decimals) const {
+  if (exponent > -decimals) {
+    // At least `decimals` decimals, as F10.5 prints five.
+    Decimal padded = *this;
+    if (padded.digits.empty()) padded.digits = "0", padded.negative = false;
+    padded.digits.append(static_cast<std::size_t>(exponent + decimals), '0');
+    padded.exponent = -decimals;
+    return padded.text();
+  }
+  if (digits.empty()) return "0";
+  std::string out = negative ? "-" : "";
+  if (exponent >= 0) return out + digits + std::string(static_cast<std::size_t>(exponent), '0');
+  const std::size_t after = static_cast<std::size_t>(-exponent);
+  if (digits.size() > after)
+    return out + digits.substr(0, digits.size() - after) + "." + digits.substr(digits.size() - after);
+  return out + "0." + std::string(after - digits.size(), '0') + digits;
+}
+
+namespace {
+
+// value as an integer count of 10^exponent (exponent at most value's own).
+mpz_class scaled(const Decimal& value, int exponent) {
+  mpz_class m(value.digits.empty() ? "0" : value.digits, 10), ten = 10, power;
+  mpz_pow_ui(power.get_mpz_t(), ten.get_mpz_t(),
+             static_cast<unsigned long>(value.exponent - exponent));
+  m *= power;
+  return value.negative ? mpz_class(-m) : m;
+}
+
+// |a - b| as a decimal.
+Decimal distance(const Decimal& a, const Decimal& b) {
+  const int e = std::min(a.exponent, b.exponent);
+  mpz_class d = scaled(a, e) - scaled(b, e);
+  d = abs(d);
+  Decimal out;
+  out.exponent = e;
+  out.digits = d == 0 ? "" : d.get_str();
+  if (out.digits.empty()) out.exponent = 0;
+  // Trailing zeros into the exponent, so that its text is the shortest.
+  while (!out.digits.empty() && out.digits.back() == '0') {
+    out.digits.pop_back();
+    ++out.exponent;
+  }
+  return out;
+}
+
+// a <= b, both of 0 or more.
+bool not_above(const Decimal& a, const Decimal& b) {
+  const int e = std::min(a.exponent, b.exponent);
+  return scaled(a, e) <= scaled(b, e);
+}
+
+}  // namespace
+
+Tolerance::Tolerance(double value) : decimal_(value), value_(value) {
+  // In units of the fifth decimal, the last that FORMAT 2003 prints, for
+  // the comparison of two F10.5 values as integers: floor(tolerance x 10^5),
+  // and at most 10^15, more than any two such values differ by.
+  const Decimal& t = decimal_;
+  if (t.digits.empty()) return;
+  const int shift = t.exponent + 5;
+  if (shift >= 0 && static_cast<int>(t.digits.size()) + shift > 15) {
+    units_ = std::int64_t{1000000000000000};
+    return;
+  }
+  const std::string whole =
+      shift >= 0 ? t.digits + std::string(static_cast<std::size_t>(shift), '0')
+      : static_cast<int>(t.digits.size()) > -shift
+          ? t.digits.substr(0, t.digits.size() - static_cast<std::size_t>(-shift))
+          : "0";
+  units_ = whole.size() > 15 ? std::int64_t{1000000000000000} : std::stoll(whole);
+}
+
+std::string Tolerance::text() const { return decimal_.text(); }
+
+namespace {
+
+// The count of 10^-5 that x is when x is a decimal of at most five
+// decimals below 10^10 (a value FORMAT 2003 prints): x is then the double
+// nearest to that count over 10^5, which a correctly rounded division gives.
+std::optional<std::int64_t> fifth_decimals(double x) {
+  if (!(std::fabs(x) < 1e10)) return std::nullopt;
+  const double scaled_x = x * 1e5;
+  const auto k = static_cast<std::int64_t>(std::llround(scaled_x));
+  if (static_cast<double>(k) / 1e5 != x) return std::nullopt;
+  return k;
+}
+
+}  // namespace
+
+bool Tolerance::holds(double a, double b) const {
+  if (const auto ka = fifth_decimals(a), kb = fifth_decimals(b); ka && kb) {
+    // d <= tolerance x 10^5 is d <= its floor, d being whole.
+    const std::int64_t d = *ka > *kb ? *ka - *kb : *kb - *ka;
+    return d <= units_;
+  }
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  return not_above(distance(Decimal(a), Decimal(b)), decimal_);
+}
+
+std::string difference_text(double a, double b, int decimals) {
+  return distance(Decimal(a), Decimal(b)).text(decimals);
+}
+
 bool same_value(const Value& a, const Value& b, double tolerance) {
+  return same_value(a, b, Tolerance(tolerance));
+}
+
+bool same_value(const Value& a, const Value& b, const Tolerance& tolerance) {
   if (a.kind != b.kind) return false;
   switch (a.kind) {
     case Value::overflow:
     case Value::nan: return true;
     case Value::infinity: return a.value == b.value;
     case Value::absent: return a.text == b.text;
-    default: return std::fabs(a.value - b.value) <= tolerance;
+    default: return tolerance.holds(a.value, b.value);
   }
 }
 
@@ -65,8 +202,8 @@ Value as_printed(const Value& exact, Edit edit) {
 // printed one is first printed as the program would; a field whose first
 // column a line printer took (Value::absent) is the same as a value
 // printed with the same nine columns after it.
-bool same_across(const Value& a, bool a_exact, const Value& b, bool b_exact, double tolerance,
-                 Edit edit) {
+bool same_across(const Value& a, bool a_exact, const Value& b, bool b_exact,
+                 const Tolerance& tolerance, Edit edit) {
   if (a.kind == Value::absent || b.kind == Value::absent) {
     if (a.kind == Value::absent && b.kind == Value::absent) return a.text == b.text;
     const Value& lost = a.kind == Value::absent ? a : b;
@@ -114,6 +251,7 @@ class RunComparison {
       : a_(a),
         b_(b),
         options_(options),
+        tolerance_(options.tolerance),
         report_(report),
         a_exact_(a.run().exact),
         b_exact_(b.run().exact),
@@ -177,12 +315,12 @@ class RunComparison {
     report_ << fmt::format("  {} of {} values differ{}; the first at timestep {}, {}: {} vs {}\n",
                            differing_, compared_,
                            options_.tolerance > 0
-                               ? fmt::format(" by more than {}", options_.tolerance)
+                               ? fmt::format(" by more than {}", tolerance_.text())
                                : "",
                            first_.timestep, particle(first_.index), first_.a, first_.b);
     if (largest_.difference > 0)
-      report_ << fmt::format("  the largest difference, {:.5f}, at timestep {}, {}: {} vs {}\n",
-                             largest_.difference, largest_.timestep, particle(largest_.index),
+      report_ << fmt::format("  the largest difference, {}, at timestep {}, {}: {} vs {}\n",
+                             largest_.difference_text, largest_.timestep, particle(largest_.index),
                              largest_.a, largest_.b);
     if (kinds_ > 0)
       report_ << fmt::format("  {} of them differ in kind (a number, asterisks, NaN, Infinity)\n",
@@ -195,6 +333,7 @@ class RunComparison {
     std::size_t index = 0;
     std::string a, b;
     double difference = 0;
+    std::string difference_text;  // exact: |a - b| of the two decimals
   };
 
   // The key of s's table after next() gave item; the old key once the
@@ -229,7 +368,7 @@ class RunComparison {
   void compare_item(const char* name, const Value& a, const Value& b, Edit edit) {
     if (a.kind == Value::absent && a.text.empty()) return;  // not in a CSV source
     if (b.kind == Value::absent && b.text.empty()) return;
-    if (!same_across(a, a_exact_, b, b_exact_, options_.tolerance, edit))
+    if (!same_across(a, a_exact_, b, b_exact_, tolerance_, edit))
       notes_.push_back(fmt::format("header: {}= {} vs {}", name, shown(a.text), shown(b.text)));
   }
 
@@ -253,7 +392,7 @@ class RunComparison {
       notes_.push_back(fmt::format("VELOCITIES: {} values in A, {} in B", a.velocities.size(),
                                    b.velocities.size()));
     for (std::size_t i = 0; i < std::min(a.velocities.size(), b.velocities.size()); ++i)
-      if (!same_value(a.velocities[i], b.velocities[i], options_.tolerance)) {
+      if (!same_value(a.velocities[i], b.velocities[i], tolerance_)) {
         notes_.push_back(fmt::format("VELOCITIES: value {} is {} vs {}", i + 1,
                                      shown(a.velocities[i].text), shown(b.velocities[i].text)));
         break;
@@ -298,7 +437,7 @@ class RunComparison {
         if (exact_only && printout::same_plain_f10_5(x, y)) continue;
         double u = 0, v = 0;
         if (a_.number(i, u) == Value::number && b_.number(i, v) == Value::number &&
-            std::fabs(u - v) <= options_.tolerance)
+            tolerance_.holds(u, v))
           continue;
         compare_value(i, table, timestep);
       }
@@ -309,13 +448,15 @@ class RunComparison {
   // counted and reported.
   void compare_value(std::size_t i, const printout::Table& table, const std::string& timestep) {
     const Value x = a_.value(i), y = b_.value(i);
-    if (same_across(x, a_exact_, y, b_exact_, options_.tolerance, kTableEdit)) return;
+    if (same_across(x, a_exact_, y, b_exact_, tolerance_, kTableEdit)) return;
     Place place{timestep, i, shown(x.text), shown(y.text), 0};
     const Value px = a_exact_ && !b_exact_ ? as_printed(x, kTableEdit) : x;
     const Value py = b_exact_ && !a_exact_ ? as_printed(y, kTableEdit) : y;
     const bool numbers = px.kind == Value::number && py.kind == Value::number;
-    if (numbers) place.difference = std::fabs(px.value - py.value);
-    else if (px.kind != py.kind) ++kinds_;
+    if (numbers) {
+      place.difference = std::fabs(px.value - py.value);
+      place.difference_text = difference_text(px.value, py.value, 5);
+    } else if (px.kind != py.kind) ++kinds_;
     if (differing_++ == 0) first_ = place;
     if (place.difference > largest_.difference) largest_ = place;
     if (options_.all)
@@ -326,11 +467,12 @@ class RunComparison {
       *options_.csv << fmt::format("{},{},{},{},{},{},{},{}\n", run_a_, run_b_, table_index_,
                                    table.timestep_printed ? timestep : "", i, csv_field(place.a),
                                    csv_field(place.b),
-                                   numbers ? fmt::format("{}", place.difference) : "");
+                                   numbers ? difference_text(px.value, py.value) : "");
   }
 
   PrintoutStream &a_, &b_;
   const DiffOptions& options_;
+  Tolerance tolerance_;
   std::ostream& report_;
   bool a_exact_, b_exact_;
   int run_a_, run_b_, line_a_, line_b_;
@@ -391,7 +533,9 @@ bool diff_printouts(PrintoutStream& a, PrintoutStream& b, const DiffOptions& opt
                           b.run_number());
   }
   report << (same ? "the same printout" : "the printouts differ")
-         << (options.tolerance > 0 ? fmt::format(" (tolerance {})", options.tolerance) : "")
+         << (options.tolerance > 0
+                 ? fmt::format(" (tolerance {})", Tolerance(options.tolerance).text())
+                 : "")
          << '\n';
   return same;
 }

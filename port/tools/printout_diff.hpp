@@ -8,6 +8,7 @@
 // table of `run --format csv` are read as the printout they stand for.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 
@@ -35,10 +36,43 @@ class DiffError : public fio::PlacedError {
   using PlacedError::PlacedError;
 };
 
+// A finite double of 0 or more as the decimal it was read from: its
+// shortest round trip (every value the program or `run --format csv`
+// prints has so few digits that it is that).
+struct Decimal {
+  Decimal() = default;
+  explicit Decimal(double x);
+  bool negative = false;
+  std::string digits;  // no leading zeros; empty for 0
+  int exponent = 0;    // the value is digits x 10^exponent
+  // At least `decimals` decimals: "0.00001", "0.50000" for 5.
+  std::string text(int decimals = 0) const;
+};
+
+// --tol: two numbers are the same when their decimals differ by at most
+// it, exactly (0.23310 and 0.23311 are within 0.00001).
+class Tolerance {
+ public:
+  explicit Tolerance(double value);
+  bool holds(double a, double b) const;  // |a - b| <= tolerance, as decimals
+  std::string text() const;              // "0.00001"
+  double value() const { return value_; }
+
+ private:
+  Decimal decimal_;
+  double value_ = 0;
+  std::int64_t units_ = 0;  // floor(tolerance x 10^5), for two F10.5 values
+};
+
+// |a - b| of two printed values, exactly, as a decimal with at least
+// `decimals` decimals.
+std::string difference_text(double a, double b, int decimals = 0);
+
 // Two printed values are the same when both are numbers within the
 // tolerance (-0 is 0: gfortran "-0.00000" is libf2c ".00000"), both
 // overflowed (all asterisks), both NaN of any sign or spelling, or both an
 // infinity of one sign.
+bool same_value(const printout::Value& a, const printout::Value& b, const Tolerance& tolerance);
 bool same_value(const printout::Value& a, const printout::Value& b, double tolerance);
 
 // Writes the report (see docs/commands/diff.md) and returns whether the

@@ -128,6 +128,73 @@ TEST(Diff, OneValueChanged) {
   EXPECT_FALSE(diff(golden, changed, 0.00002).same);
 }
 
+// Every plain value of a printout moved by one unit of its last digit,
+// up or down by turns.
+std::string every_value_moved(const std::string& text, long& moved) {
+  std::istringstream in(text);
+  std::string out;
+  moved = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.size() % 10 == 0 && !line.empty() && line.find('=') == std::string::npos) {
+      for (std::size_t f = 0; f < line.size(); f += 10) {
+        const std::string field = line.substr(f, 10);
+        if (field[4] != '.' || field.find_first_not_of(" -0123456789.") != std::string::npos)
+          continue;
+        // As integers of 10^-5, so that the field is exactly one unit off.
+        long units = std::lround(std::stod(field) * 1e5);
+        units += moved++ % 2 ? 1 : -1;
+        line.replace(f, 10, fmt::format("{:10.5f}", static_cast<double>(units) / 1e5));
+      }
+    }
+    out += line + '\n';
+  }
+  return out;
+}
+
+TEST(Diff, ToleranceComparesThePrintedDecimalsExactly) {
+  // 0.23311 - 0.23310 is 0.00001 exactly as printed, though not as the
+  // doubles nearest to them: within --tol 0.00001, every one of them.
+  const std::string golden = read_file(kSource + "/golden/gfortran/fig06.out");
+  long moved = 0;
+  const std::string changed = every_value_moved(golden, moved);
+  ASSERT_GT(moved, 6000);
+  const Diffed exact = diff(golden, changed);
+  EXPECT_NE(exact.report.find(fmt::format("  {} of 6161 values differ; ", moved)),
+            std::string::npos)
+      << exact.report;
+  EXPECT_NE(exact.report.find("  the largest difference, 0.00001, "), std::string::npos)
+      << exact.report;
+  const Diffed within = diff(golden, changed, 0.00001);
+  EXPECT_TRUE(within.same) << within.report;
+  EXPECT_NE(within.report.find("the same printout (tolerance 0.00001)"), std::string::npos)
+      << within.report;
+  const Diffed under = diff(golden, changed, 0.0000099);
+  EXPECT_FALSE(under.same);
+  EXPECT_NE(under.report.find(fmt::format("  {} of 6161 values differ by more than 0.0000099; ",
+                                          moved)),
+            std::string::npos)
+      << under.report;
+}
+
+TEST(Diff, TheToleranceAndTheDifferenceAreDecimals) {
+  const Tolerance t(0.00001);
+  EXPECT_EQ(t.text(), "0.00001");
+  EXPECT_TRUE(t.holds(0.23311, 0.23310));
+  EXPECT_TRUE(t.holds(-0.00001, 0.0));
+  EXPECT_FALSE(t.holds(0.23312, 0.23310));
+  EXPECT_FALSE(Tolerance(0.0000099).holds(0.23311, 0.23310));
+  // Exact values of a CSV table, with more digits than F10.5.
+  EXPECT_TRUE(Tolerance(1e-9).holds(0.105000004, 0.105000003));
+  EXPECT_FALSE(Tolerance(1e-9).holds(0.105000004, 0.1050000029));
+  EXPECT_TRUE(Tolerance(1e31).holds(3.4028235e+38, 3.4028234e+38));  // a REAL's range
+  EXPECT_FALSE(Tolerance(9.999e30).holds(3.4028235e+38, 3.4028234e+38));
+  EXPECT_EQ(difference_text(0.105, 0.06552), "0.03948");  // not 0.03947999999999999
+  EXPECT_EQ(difference_text(0.5, 0.50001, 5), "0.00001");
+  EXPECT_EQ(difference_text(1.5, 0.5, 5), "1.00000");
+  EXPECT_EQ(difference_text(1e20, 0), "100000000000000000000");
+  EXPECT_EQ(Decimal(-0.0).text(), "0");
+}
+
 TEST(Diff, AsterisksNanAndInfinity) {
   const std::string golden = read_file(kSource + "/golden/gfortran/fig06.out");
   auto with = [](const char* text) {
