@@ -88,6 +88,7 @@ target_link_libraries(solwave_printout PUBLIC solwave_fio fmt::fmt)
 # The report's figures drawn again and its waves measured (port/analysis/):
 # for `solwave plot` and `solwave analyze`.
 add_library(solwave_analysis
+  analysis/animation_builder.cpp
   analysis/figures.cpp
   analysis/input_feed.cpp
   analysis/plot_request.cpp
@@ -147,8 +148,17 @@ set_target_properties(solwave_render PROPERTIES
   PREFIX "" OUTPUT_NAME solwave-render
   LIBRARY_OUTPUT_DIRECTORY ${SOLWAVE_MODULE_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-add_library(solwave_figures analysis/figure_output.cpp analysis/animation.cpp)
-target_include_directories(solwave_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The page's script is port/analysis/animation.js, embedded at build time.
+set(animation_script ${CMAKE_CURRENT_BINARY_DIR}/generated/analysis/animation_script.hpp)
+add_custom_command(OUTPUT ${animation_script}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/analysis/animation.js
+    -DOUTPUT=${animation_script} -DNAME=kAnimationScript
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/analysis/embed_text.cmake
+  DEPENDS analysis/animation.js analysis/embed_text.cmake
+  COMMENT "Embedding analysis/animation.js")
+add_library(solwave_figures analysis/figure_output.cpp analysis/animation.cpp ${animation_script})
+target_include_directories(solwave_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(solwave_figures PUBLIC fmt::fmt PRIVATE ${CMAKE_DL_LIBS})
 # Whatever links solwave_figures can draw a PNG only with the module built.
 add_dependencies(solwave_figures solwave_render)

@@ -19,6 +19,10 @@ std::string short_number(double value) {
   return text == "-0" ? "0" : text;
 }
 
+std::string parameter_text(const std::string& name, double value) {
+  return std::isnan(value) ? name + " unknown" : name + " = " + short_number(value);
+}
+
 namespace {
 
 int parse_int(std::string_view text, const std::string& what) {
@@ -389,12 +393,12 @@ Plot PlotBuilder::finish() {
                                                 runs.back()->run.number);
   for (std::size_t j = 0; j < runs.size(); ++j) {
     const RunHeader& run = runs[j]->run;
-    plot.notes.push_back(
-        fmt::format("{}run {}: {}eps = {}, dt = {}, N = {}",
-                    overlay ? fmt::format("{}: ", run_look(static_cast<Stroke>(j), plot.style))
-                            : "",
-                    run.number, motion(run.eps), short_number(run.eps), short_number(run.timestep),
-                    run.particles));
+    plot.notes.push_back(fmt::format(
+        "{}run {}: {}{}, {}, N = {}{}",
+        overlay ? fmt::format("{}: ", run_look(static_cast<Stroke>(j), plot.style)) : "",
+        run.number, motion(run.eps), parameter_text("eps", run.eps),
+        parameter_text("dt", run.timestep), run.particles,
+        run.provenance == Provenance::csv ? " (a CSV table carries N, DX and DT only)" : ""));
     if (overlay && runs.size() > 3)
       plot.legend.push_back({static_cast<Stroke>(j), fmt::format("run {}", run.number)});
   }

@@ -103,4 +103,8 @@ std::pair<int, int> parse_particles(const std::string& range);
 // A REAL as the notes print it: 0.02, 0.001, 0.
 std::string short_number(double value);
 
+// "EPS = 0.02", or "EPS unknown" for a value the input does not carry (a
+// CSV table's EPS and MASS): never "nan".
+std::string parameter_text(const std::string& name, double value);
+
 }  // namespace solwave::analysis

@@ -90,11 +90,13 @@ std::string text_report(const std::vector<RunAnalysis>& runs) {
   for (const RunAnalysis& analysis : runs) {
     const RunHeader& run = analysis.run;
     if (!text.empty()) text += '\n';
-    fmt::format_to(out, "run {}: N = {}, eps = {}, dt = {}, dx = {}{}\n", run.number, run.particles,
-                   short_number(run.eps), short_number(run.timestep), short_number(run.segment),
+    fmt::format_to(out, "run {}: N = {}, {}, {}, {}{}\n", run.number, run.particles,
+                   parameter_text("eps", run.eps), parameter_text("dt", run.timestep),
+                   parameter_text("dx", run.segment),
                    run.provenance == Provenance::printout && !(run.dx_exact && run.dt_exact)
                        ? " (as printed)"
-                       : "");
+                   : run.provenance == Provenance::csv ? " (a CSV table carries N, DX and DT only)"
+                                                       : "");
     if (analysis.blown)
       fmt::format_to(out, "blown up: {}\n",
                      blow_up_message(run, *analysis.blown_timestep, *analysis.blown));

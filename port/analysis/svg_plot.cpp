@@ -199,9 +199,10 @@ std::string render_svg(const Plot& plot) {
                      markup_text(plot.legend[i].second), stroke_words(stroke));
   }
 
-  const long x_first = static_cast<long>(std::ceil(plot.x_min / x_step - 1e-6));
-  const long x_last = static_cast<long>(std::floor(plot.x_max / x_step + 1e-6));
-  const long y_first = std::lround(yr.low / yr.step), y_last = std::lround(yr.high / yr.step);
+  const TickIndices x_ticks = tick_indices(plot.x_min, plot.x_max, x_step);
+  const TickIndices y_ticks = tick_indices(yr.low, yr.high, yr.step);
+  const long x_first = x_ticks.first, x_last = x_ticks.last;
+  const long y_first = y_ticks.first, y_last = y_ticks.last;
 
   for (std::size_t p = 0; p < n; ++p) {
     const Panel& panel = plot.panels[p];

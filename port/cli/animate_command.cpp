@@ -11,10 +11,8 @@
 #include <fmt/format.h>
 
 #include "analysis/animation.hpp"
-#include "analysis/figure_output.hpp"
-#include "analysis/figures.hpp"
+#include "analysis/animation_builder.hpp"
 #include "analysis/plot_request.hpp"
-#include "analysis/series.hpp"
 #include "cli/analysis_input.hpp"
 #include "cli/command_options.hpp"
 #include "cli/commands.hpp"
@@ -34,133 +32,45 @@ struct AnimateOptions {
   bool overlay = false;
   std::string timesteps, particles;
   int fps = 10;
+  int every = 1;
 };
-
-constexpr analysis::AnimationStroke kStrokes[] = {analysis::AnimationStroke::solid,
-                                                  analysis::AnimationStroke::dotted,
-                                                  analysis::AnimationStroke::dashed,
-                                                  analysis::AnimationStroke::dash_dot};
 
 std::string base_name(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// The report's figure whose deck this is: by the deck's file name, or else
-// by its first run's EPS and DT and its printing every timestep the figure
-// shows. Figures 1 and 2, 6 and 7 share all of these: then both are named.
-std::vector<const analysis::Figure*> matching_figures(const std::string& name,
-                                                      const analysis::Series& series) {
-  std::vector<const analysis::Figure*> found;
-  for (const analysis::Figure& figure : analysis::figures())
-    if (base_name(name) == figure.deck) return {&figure};
-  if (series.kind != analysis::InputKind::deck || series.runs.empty()) return found;
-  const analysis::RunSeries& run = series.runs.front();
-  for (const analysis::Figure& figure : analysis::figures()) {
-    bool fits = static_cast<int>(series.runs.size()) >= figure.runs &&
-                std::fabs(run.eps - figure.eps.front()) < 1e-6 &&
-                std::fabs(run.timestep - figure.timestep) < 1e-9;
-    for (int k : figure.timesteps) fits = fits && run.find(k) != nullptr;
-    if (fits) found.push_back(&figure);
-  }
-  return found;
-}
-
-analysis::Animation make_animation(const analysis::Series& series, const AnimateOptions& options,
-                                   const std::string& name) {
-  const int count = static_cast<int>(series.runs.size());
-  if (count == 0) throw analysis::PlotError("the input has no run");
-  int first = options.run.value_or(1), last = options.overlay ? count : first;
-  if (first > count)
-    throw analysis::PlotError(
-        fmt::format("the input has {} run{}, not run {}", count, count == 1 ? "" : "s", first));
-  if (last - first + 1 > static_cast<int>(std::size(kStrokes)))
-    throw analysis::PlotError(
-        fmt::format("the input has {} runs; an overlay tells at most {} apart "
-                    "(choose one with --run)",
-                    count, std::size(kStrokes)));
-  const analysis::RunSeries& lead = series.runs[static_cast<std::size_t>(first - 1)];
-
-  std::vector<int> timesteps;
-  if (options.timesteps.empty()) {
-    // A cut printout's last table is not whole: it is never played.
-    for (const analysis::Snapshot& snapshot : lead.snapshots)
-      if (snapshot.complete) timesteps.push_back(snapshot.timestep);
-  } else {
-    timesteps = analysis::parse_timesteps(options.timesteps);
-    for (int k : timesteps)
-      if (const analysis::Snapshot* snapshot = lead.find(k); !snapshot || !snapshot->complete)
-        throw analysis::PlotError(
-            snapshot
-                ? fmt::format("run {}'s timestep {} is cut: the printout ends inside its table",
-                              first, k)
-                : fmt::format("run {} did not print timestep {}", first, k));
-  }
-
-  analysis::Animation animation;
-  animation.title = base_name(name);
-  animation.fps = options.fps;
-  for (int k : timesteps) animation.frames.push_back({k, k * lead.timestep});
-
-  for (int r = first; r <= last; ++r) {
-    const analysis::RunSeries& run = series.runs[static_cast<std::size_t>(r - 1)];
-    int a = 0, b = run.particles - 1;
-    if (!options.particles.empty()) std::tie(a, b) = analysis::parse_particles(options.particles);
-    if (a < 0 || b >= run.particles || a > b)
-      throw analysis::PlotError(fmt::format("run {} has particles P0 to P{}, not P{} to P{}", r,
-                                            run.particles - 1, a, b));
-    analysis::AnimationRun out;
-    out.stroke = kStrokes[r - first];
-    out.label = fmt::format("run {}: EPS = {}", r, analysis::short_number(run.eps));
-    for (int i = a; i <= b; ++i) out.x.push_back(i * run.segment);
-    for (int k : timesteps) {
-      const analysis::Snapshot* snapshot = run.find(k);
-      std::vector<double> y(out.x.size(), std::nan(""));
-      if (snapshot)
-        for (int i = a; i <= b && static_cast<std::size_t>(i) < snapshot->y.size(); ++i)
-          y[static_cast<std::size_t>(i - a)] = snapshot->y[static_cast<std::size_t>(i)];
-      out.frames.push_back(std::move(y));
-    }
-    animation.runs.push_back(std::move(out));
-    animation.notes.push_back(
-        fmt::format("run {}: N = {}, DX = {}, DT = {}, EPS = {}, MASS = {}", r, run.particles,
-                    analysis::short_number(run.segment), analysis::short_number(run.timestep),
-                    analysis::short_number(run.eps), analysis::short_number(run.mass)));
-  }
-  if (last > first)
-    animation.notes.push_back(fmt::format("t is timestep times run {}'s DT", first));
-
-  const std::vector<const analysis::Figure*> figures = matching_figures(name, series);
-  if (!figures.empty()) {
-    animation.marked_timesteps = figures.front()->timesteps;
-    animation.marks_label = fmt::format("Figure {}", figures.front()->number);
-    for (std::size_t f = 1; f < figures.size(); ++f)
-      animation.marks_label +=
-          fmt::format("{} {}", f + 1 == figures.size() ? " or" : ",", figures[f]->number);
-    animation.notes.push_back("marked under the slider: the timesteps " + animation.marks_label +
-                              " of the report shows");
-  }
-  return animation;
-}
-
 int animate_command(const AnimateOptions& options) {
   const std::string name = options.input == "-" ? "<stdin>" : options.input;
+  const std::string shown = options.input == "-" ? "<stdin>" : fio::printable(options.input);
+  analysis::AnimationRequest request;
+  request.run = options.run;
+  request.overlay = options.overlay;
+  request.fps = options.fps;
+  request.every = options.every;
+  request.title = base_name(name);
+  try {
+    if (!options.timesteps.empty())
+      request.timesteps = analysis::parse_timesteps(options.timesteps);
+    if (!options.particles.empty())
+      request.particles = analysis::parse_particles(options.particles);
+  } catch (const analysis::PlotError& error) {
+    diagnose("{}: error: {}", shown, fio::printable(error.what()));
+    return 2;
+  }
   std::optional<OutputFile> out;
   if (!open_output(out, options.output, options.input, "the page")) return 2;
-  // The page holds every frame it plays, so the input is kept whole: as
-  // much memory as the page's frames take.
-  analysis::SeriesCollector collector;
-  return stream_input(options.input, analysis::FeedOptions{}, collector,
-                      [&](const std::string& shown, auto&&) {
-                        analysis::Series& series = collector.series;
-                        if (!series.runs.empty() &&
-                            series.runs.front().provenance == analysis::Provenance::deck)
-                          series.kind = analysis::InputKind::deck;
+  // Only the frames the page holds are kept (animation_builder.hpp).
+  analysis::AnimationBuilder builder(request, [&](const std::string& text) {
+    diagnose("{}: warning: {}", shown, text);
+  });
+  return stream_input(options.input, analysis::FeedOptions{}, builder,
+                      [&](const std::string& where, auto&&) {
                         std::string page;
                         try {
-                          page = analysis::render_html(make_animation(series, options, name));
+                          page = analysis::render_html(builder.finish());
                         } catch (const analysis::AnimationError& error) {
-                          diagnose("{}: error: {}", shown, error.what());
+                          diagnose("{}: error: {}", where, error.what());
                           return 2;
                         }
                         return write_output(*out, page);
@@ -188,6 +98,12 @@ void add_animate_command(CLI::App& app, int& status) {
   animate->add_option("--fps", options->fps, "frames a second at speed 1x (default 10)")
       ->check(whole_number(1, 240, "a frame rate"))
       ->option_text("N");
+  animate
+      ->add_option("--every", options->every,
+                   "play every K-th printed timestep (default 1; more when the page would hold "
+                   "more than 8,388,608 positions)")
+      ->check(whole_number(1, 1000000000, "a stride of timesteps"))
+      ->option_text("K");
   add_card_media_options(*animate);
   animate->callback([options, &status] { status = animate_command(*options); });
 }

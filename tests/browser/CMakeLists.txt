@@ -16,7 +16,7 @@ endif()
 
 set(browser_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${browser_work})
-foreach(page Figure6 Figure4Overlay LongRun)
+foreach(page Figure6 Figure4Overlay LongRun DegenerateRanges)
   add_test(NAME Browser.${page}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py ${page})
   # Status 77 is a skip, but not where the tools are required.

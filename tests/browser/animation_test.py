@@ -328,6 +328,84 @@ class LongRun(Page):
         self.assertLess(ms, 8.3)
 
 
+def deck_with(path, dx, kmax=10, iprint=1):
+    """Figure 1's string with another DX."""
+    cards = [
+        "       .01        0.        0.%10s       10." % dx,
+        "  101    1    1",
+        "      .001       .02    1%5d%5d" % (kmax, iprint),
+        "    1    7  101",
+        "  60.  50.  40.  30.  20.  10.",
+        "",
+    ]
+    with open(path, "w") as f:
+        f.write("\n".join(cards) + "\n")
+    return path
+
+
+class DegenerateRanges(unittest.TestCase):
+    """Pages whose ranges are zero, subnormal, huge or NaN, made by the
+    command and, to try the page's own guards, with the data's steps set
+    to what no command writes: each page must open, draw and answer within
+    the load's timeout, never hang the tab."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.browser = Chromium(CHROMIUM)
+        cls.pages = {}
+        for name, dx, extra in [("subnormal", "1.E-45", ["--particles", "1:2"]),
+                                ("zero", "0.", []),
+                                ("huge", "1.E38", ["--particles", "1:2"]),
+                                ("nan", "20.", [])]:
+            deck = deck_with(os.path.join(WORK, "range-%s.deck" % name), dx)
+            source = deck
+            if name == "nan":  # DX printed as asterisks: read back as no number
+                source = os.path.join(WORK, "range-nan.out")
+                with open(source, "w") as f:
+                    subprocess.run([SOLWAVE, "run", deck], stdout=f, check=True)
+            cls.pages[name] = animate([*extra, source], os.path.join(WORK, "range-%s.html" % name))
+        base = cls.pages["subnormal"]  # xMin 1e-45: a step of 0 counts from Infinity
+        with open(base) as f:
+            page = f.read()
+        for name, steps in [("step-0", '"xStep":0,"yLow":0,"yHigh":0,"yStep":0'),
+                            ("step-tiny", '"xStep":1e-300,"yLow":-1e300,"yHigh":1e300,"yStep":1e-300'),
+                            ("step-null", '"xStep":null,"yLow":null,"yHigh":null,"yStep":null')]:
+            changed = re.sub(r'"xStep":[^,]*,"yLow":[^,]*,"yHigh":[^,]*,"yStep":[^}]*', steps, page)
+            assert changed != page
+            path = os.path.join(WORK, "range-%s.html" % name)
+            with open(path, "w") as f:
+                f.write(changed)
+            cls.pages[name] = path
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.browser.close()
+
+    def test_every_page_opens_and_steps(self):
+        for name, path in sorted(self.pages.items()):
+            with self.subTest(page=name):
+                started = time.monotonic()
+                self.browser.load(path, timeout=20)
+                self.assertEqual(self.browser.evaluate("window.solwaveAnimation.count", timeout=20),
+                                 11)
+                self.browser.key("End")
+                self.assertEqual(
+                    self.browser.evaluate("document.body.getAttribute('data-frame')", timeout=20),
+                    "10")
+                self.assertEqual(self.browser.errors(), [])
+                print("\nmeasured: the %s page opened and stepped in %.2f s"
+                      % (name, time.monotonic() - started))
+
+    def test_the_command_writes_no_zero_step(self):
+        for name in ("subnormal", "zero", "huge", "nan"):
+            with open(self.pages[name]) as f:
+                scale = re.search(r'"scale":\{[^}]*\}', f.read()).group(0)
+            with self.subTest(page=name, scale=scale):
+                self.assertNotIn('Step":0,', scale)
+                self.assertNotIn('Step":0}', scale)
+                self.assertNotIn("null", scale)
+
+
 if __name__ == "__main__":
     if not CHROMIUM or not os.access(CHROMIUM, os.X_OK):
         print("SKIP: chromium is not installed, so the animation cannot be tried in a browser "

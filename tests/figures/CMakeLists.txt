@@ -35,6 +35,19 @@ target_compile_definitions(plot_style_command_test PRIVATE SOLWAVE_BINARY="$<TAR
 
 add_solwave_test(animation_test SOURCES animation_test.cpp LIBS solwave_figures)
 
+# The page's script, a file of its own (port/analysis/animation.js), is
+# JavaScript that node parses; Browser.* run it.
+find_program(NODE_PROGRAM NAMES node nodejs)
+if(NODE_PROGRAM)
+  add_test(NAME AnimationScript.NodeChecksIt
+    COMMAND ${NODE_PROGRAM} --check ${PROJECT_SOURCE_DIR}/port/analysis/animation.js)
+elseif(SOLWAVE_REQUIRE_REFERENCES)
+  message(FATAL_ERROR "node is missing, and SOLWAVE_REQUIRE_REFERENCES forbids the script's "
+    "check to skip: apt-get install nodejs")
+else()
+  message(STATUS "node missing: the animation script's syntax check will not run")
+endif()
+
 add_solwave_test(animate_command_test SOURCES animate_command_test.cpp LIBS solwave_test_command fmt::fmt)
 add_dependencies(animate_command_test solwave)
 target_compile_definitions(animate_command_test PRIVATE SOLWAVE_BINARY="$<TARGET_FILE:solwave>")

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "support/command.hpp"
@@ -111,6 +113,107 @@ TEST(AnimateCommand, BinaryInputIsAMessageNotACrash) {
   const auto zero = solwave::test::run_shell("head -c 100000 /dev/zero | " + kSolwave + " animate");
   EXPECT_EQ(zero.status, 2) << zero.err;
   EXPECT_EQ(zero.err.rfind("solwave: <stdin>:", 0), 0u) << zero.err;
+}
+
+// A deck of Figure 1's string on N particles, printing every timestep to
+// KMAX, written to the test's temporary directory.
+std::string long_deck(const std::string& name, int n, int kmax, const char* dt = ".001") {
+  const std::string path = testing::TempDir() + "animate-" + name + ".deck";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  fmt::print(f,
+             "       .01        0.        0.       .02       10.\n{:5d}    1    1\n"
+             "{:>10}       .02    1{:5d}    1\n    1    7  101\n"
+             "  60.  50.  40.  30.  20.  10.\n\n",
+             n, dt, kmax);
+  std::fclose(f);
+  return path;
+}
+
+TEST(AnimateCommand, ThePageIsBoundedWhateverTheRunPrints) {
+  // 10,001 timesteps of 2,000 particles: 20 million positions, a page of
+  // 53 MB before; now every second timestep, under the bound, and said.
+  const auto r = animate(long_deck("bounded", 2000, 10000));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(r.out.size(), 24u << 20);
+  EXPECT_NE(r.out.find("every second printed timestep is played, 5001 of 10001"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("[10000,\"10\"]"), std::string::npos);
+  EXPECT_EQ(r.out.find("[9999,"), std::string::npos);
+}
+
+TEST(AnimateCommand, ChosenTimestepsAreAllItKeeps) {
+  // 20,001 timesteps of 2,000 particles, two of them played: held whole,
+  // they took 320 MB; under a limit of 150 MB of address space now.
+  const std::string deck = long_deck("chosen", 2000, 20000);
+  const auto r = solwave::test::run_shell("prlimit --as=150000000 " + kSolwave +
+                                          " animate --timesteps 0,100 " + deck);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"frames\":[[0,\"0\"],[100,\"0.1\"]]"), std::string::npos);
+  // --every K plays every K-th, and says so.
+  const auto every = animate("--every 100 " + long_deck("every", 101, 1000));
+  ASSERT_EQ(every.status, 0) << every.err;
+  EXPECT_NE(every.out.find("every 100th printed timestep is played, 11 of 1001"),
+            std::string::npos);
+}
+
+TEST(AnimateCommand, ATimestepListedTwiceIsOneFrame) {
+  const auto r = animate("--timesteps 0,0,5,0 " + kDecks + "fig06.deck");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"frames\":[[0,\"0\"],[5,\"0.005\"]]"), std::string::npos);
+}
+
+TEST(AnimateCommand, ABlowUpIsWarnedOfAsPlotWarnsOfIt) {
+  const auto r = animate(kDecks + "unstable.deck");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto plot = solwave::test::run_shell(kSolwave + " plot " + kDecks + "unstable.deck");
+  EXPECT_NE(r.err.find(": warning: run 1 blows up at timestep "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, plot.err);
+}
+
+TEST(AnimateCommand, ACsvTableOfDoublesIsDrawnAndItsUnknownsSaid) {
+  // Velocities 100 to 400 in double precision: values far beyond a REAL's
+  // range before the run blows up, which the page held as null.
+  const std::string deck = testing::TempDir() + "animate-double.deck";
+  const std::string csv = testing::TempDir() + "animate-double.csv";
+  std::FILE* f = std::fopen(deck.c_str(), "w");
+  fmt::print(f,
+             "       .01        0.        0.       .02       10.\n  101    1    1\n"
+             "      .001       .02    1  300    5\n    1    7  101\n"
+             " 400. 300. 200. 100. 100. 100.\n\n");
+  std::fclose(f);
+  ASSERT_EQ(std::system((kSolwave + " run --precision double --format csv " + deck + " > " + csv +
+                         " 2>/dev/null")
+                            .c_str()),
+            0);
+  const auto r = animate(csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string data = r.out.substr(0, r.out.find("<script>"));
+  EXPECT_EQ(data.find("null"), std::string::npos);  // an amplitude, a step of no number
+  EXPECT_NE(data.find("\"amplitude\":1.1342870158898158e+184"), std::string::npos);
+  EXPECT_NE(r.out.find("EPS unknown, MASS unknown (a CSV table carries N, DX and DT only)"),
+            std::string::npos);
+  EXPECT_EQ(data.find("nan"), std::string::npos);
+  const auto plot = solwave::test::run_shell(kSolwave + " plot " + csv);
+  EXPECT_EQ(plot.status, 0) << plot.err;
+  EXPECT_NE(plot.out.find("eps unknown, dt = 0.001"), std::string::npos);
+  EXPECT_EQ(plot.out.find("nan"), std::string::npos);
+  const auto analyze = solwave::test::run_shell(kSolwave + " analyze " + csv);
+  EXPECT_NE(analyze.out.find("run 1: N = 101, eps unknown, dt = 0.001, dx = 0.02"),
+            std::string::npos)
+      << analyze.out;
+}
+
+TEST(AnimateCommand, AFigureIsNamedByItsParametersNotItsFileName) {
+  // Figure 1's deck under Figure 6's name is no Figure 6; a printout of
+  // Figure 6's deck is.
+  const std::string fake = testing::TempDir() + "fig06.deck";
+  ASSERT_EQ(std::system(("cp " + kDecks + "fig01.deck " + fake).c_str()), 0);
+  const auto r = animate(fake);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"marksLabel\":\"Figure 1\""), std::string::npos);
+  EXPECT_EQ(r.out.find("Figure 6"), std::string::npos);
+  const auto printout = animate(std::string(SOLWAVE_SOURCE_DIR) + "/golden/gfortran/fig06.out");
+  EXPECT_NE(printout.out.find("\"marksLabel\":\"Figure 6\""), std::string::npos);
 }
 
 }  // namespace
