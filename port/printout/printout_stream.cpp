@@ -280,6 +280,7 @@ class PrintoutStream::Impl {
   // read here, before more of it is read.
   bool read_line() {
     line_.clear();
+    line_cut_ = true;  // until its '\n' is read
     bool any = false;
     for (;;) {
       if (next_ == end_ && !fill()) {
@@ -303,6 +304,7 @@ class PrintoutStream::Impl {
       next_ += take;
       if (newline) {
         ++next_;
+        line_cut_ = false;
         break;
       }
     }
@@ -362,10 +364,19 @@ class PrintoutStream::Impl {
         record_.swap(line_);
       }
       record_line_ = line_number_;
+      record_cut_ = line_cut_;
       have_record_ = true;
       return true;
     }
     return false;
+  }
+
+  // A record the input ends inside, with no line end after it: the
+  // printout was cut there (a run killed, a full disk), not damaged.
+  [[noreturn]] void fail_cut(std::string_view what) const {
+    fail(record_line_, fmt::format("the printout is cut: it ends inside {} (line {}, \"{}\", "
+                                   "has no line end)",
+                                   what, record_line_, shorten(record_)));
   }
 
   void consume() { have_record_ = false; }
@@ -435,6 +446,7 @@ class PrintoutStream::Impl {
   // The next record of the run's header, or an error naming what is missing.
   const std::string& header_record(std::string_view what) {
     if (!peek()) fail(line_number_, fmt::format("the printout ends where {} should be", what));
+    if (record_cut_) fail_cut(what);
     consume();
     return record_;
   }
@@ -445,6 +457,7 @@ class PrintoutStream::Impl {
         read_table();
         return Item::table;
       }
+      if (tables_in_run_ == 0 && have_record_ && record_cut_) fail_cut("its first table");
       if (tables_in_run_ == 0)
         fail(have_record_ ? record_line_ : std::max(line_number_, 1),
              "a run prints at least its \" TIMESTEP=     0\" table");
@@ -458,6 +471,8 @@ class PrintoutStream::Impl {
       } else if (starts_with(record_, "     N=")) {
         read_header(new_page);
         return Item::run;
+      } else if (record_cut_) {
+        fail_cut("a record");
       } else {
         fail(record_line_,
              fmt::format("\"{}\" is not a record of the printout: a run begins with "
@@ -504,12 +519,14 @@ class PrintoutStream::Impl {
     // V(JV2..100), JV at most N.
     int velocity_records = 0;
     while (peek() && starts_with(record_, " VELOCITIES=")) {
+      if (record_cut_) fail_cut("a \" VELOCITIES=\" record");
       parse_velocities(record_);
       consume();
       ++velocity_records;
       if (run_.velocities.size() > kMaxValues + 100)
         fail(record_line_, "more VELOCITIES than a deck can give (N is at most 99999)");
     }
+    if (velocity_records < 2 && have_record_ && record_cut_) fail_cut("a \" VELOCITIES=\" record");
     if (velocity_records < 2)
       fail(have_record_ ? record_line_ : std::max(line_number_, 1),
            "a run prints at least two \" VELOCITIES= \" records (FORMAT 2004, twice)");
@@ -615,6 +632,8 @@ class PrintoutStream::Impl {
   // as N, ten a record (the last record shorter); N <= 0 prints a single
   // empty record.
   void read_table() {
+    if (record_cut_ && record_.size() != program::kTimestepLiteral.size() + program::kTimestepWidth)
+      fail_cut("its \" TIMESTEP=\" record");
     consume();
     const std::string line = record_;
     table_ = Table();
@@ -664,6 +683,20 @@ class PrintoutStream::Impl {
     for (;;) {
       if (source_ == Source::printout) take_plain_records(limit, last_line);
       if (!peek() || record_.empty() || other_record(record_)) break;
+      if (record_cut_ && (record_.size() % 10 != 0 || fields_.size() % 100 != 0) &&
+          (fields_.size() % 100 != 0 || fields_.size() / 10 >= limit))
+        fail_cut("a record");  // the next record after a table's last
+      if (record_cut_ && record_.size() < 100 && record_.size() % 10 != 0) {
+        // Cut inside a field: the whole fields before it are values, the
+        // rest is lost, and the table is cut short.
+        record_.resize(record_.size() / 10 * 10);
+        if (fields_.size() / 10 + record_.size() / 10 <= limit) take_values(record_);
+        last_line = record_line_;
+        consume();
+        table_.complete = false;
+        finished_after_table_ = true;
+        return;
+      }
       if (record_.size() > 100 || record_.size() % 10 != 0)
         fail(record_line_, fmt::format("expected a record of 10F10.5 (FORMAT 2003), got \"{}\"",
                                        shorten(record_)));
@@ -728,6 +761,12 @@ class PrintoutStream::Impl {
       if (!read_line()) return false;
       if (starts_with(line_, "#")) continue;
       break;
+    }
+    if (line_cut_) {
+      // The input ends inside this row: it was cut there, and the row,
+      // whatever it holds, is not read (a number cut short is another).
+      csv_cut_line_ = line_number_;
+      return false;
     }
     std::string_view rest = line_;
     std::string_view cells[7];
@@ -802,7 +841,9 @@ class PrintoutStream::Impl {
     }
     if (!started_csv_) {
       started_csv_ = true;
-      if (!next_row(pending_)) fail(line_number_, "no run in it: a CSV header and no rows");
+      if (!next_row(pending_))
+        fail(line_number_, csv_cut_line_ > 0 ? "the printout is cut: it ends inside its first row"
+                                             : "no run in it: a CSV header and no rows");
       have_pending_ = true;
       if (pending_.run != 1)
         fail(pending_.line,
@@ -813,6 +854,10 @@ class PrintoutStream::Impl {
       return Item::table;
     }
     if (!have_pending_) {
+      if (csv_cut_line_ > 0)  // cut inside the first row of a table
+        fail(csv_cut_line_, fmt::format("the printout is cut: it ends inside line {}, a row with "
+                                        "no line end",
+                                        csv_cut_line_));
       finished_ = true;
       return Item::end;
     }
@@ -877,6 +922,7 @@ class PrintoutStream::Impl {
   std::size_t next_ = 0, end_ = 0;
   bool in_eof_ = false;
   std::string line_;
+  bool line_cut_ = false;  // line_ is the input's last, with no '\n'
   int line_number_ = 0;
 
   bool detected_ = false, finished_ = false, finished_after_table_ = false;
@@ -885,6 +931,7 @@ class PrintoutStream::Impl {
 
   std::string record_;
   int record_line_ = 0;
+  bool record_cut_ = false;
   bool have_record_ = false;
 
   Run run_;
@@ -904,6 +951,7 @@ class PrintoutStream::Impl {
   bool started_csv_ = false, have_pending_ = false, csv_table_waiting_ = false;
   Row pending_;
   std::vector<Value> csv_values_;
+  int csv_cut_line_ = 0;  // the row the input ends inside, with no line end
   Value csv_t_, csv_x1_;
 
   friend class PrintoutStream;

@@ -347,5 +347,47 @@ TEST(PrintoutStream, CsvDamageIsAnError) {
             std::string::npos);
 }
 
+// A printout cut inside a line (a full disk, a run killed mid-record) is
+// cut, never damaged: at every byte of the first run of Figure 4's
+// printout, and of its CSV table, the reader either yields a last table
+// cut short or says "the printout is cut"; never "expected a record" or
+// "not a number".
+TEST(PrintoutStream, ACutInsideALineIsACutNotDamage) {
+  const std::string whole = read_file(kSource + "/golden/gfortran/fig04.out");
+  std::string csv;
+  {
+    const auto r = solwave::test::run_shell(std::string(SOLWAVE_BINARY) + " run --format csv " +
+                                            kSource + "/decks/fig04.deck");
+    ASSERT_EQ(r.status, 0) << r.err;
+    csv = r.out;
+  }
+  int cut_tables = 0, cut_errors = 0;
+  const std::string* const texts[] = {&whole, &csv};
+  for (const std::string* text : texts) {
+    const std::size_t end = std::min<std::size_t>(text->size(), 12000);
+    // From the end of the first line (a file of "1" alone, or of part of
+    // a CSV header, is no printout).
+    for (std::size_t n = text->find('\n') + 2; n < end; ++n) {
+      // A cut after a whole line, or before its line end only: no value lost.
+      if ((*text)[n - 1] == '\n' || (*text)[n] == '\n') continue;
+      SCOPED_TRACE(::testing::Message() << (text == &csv ? "CSV" : "printout") << " cut at " << n);
+      try {
+        const Printout p = read_printout(text->substr(0, n), "cut.out");
+        ASSERT_FALSE(p.runs.empty());
+        ASSERT_FALSE(p.runs.back().tables.empty());
+        EXPECT_FALSE(p.runs.back().tables.back().complete);
+        ++cut_tables;
+      } catch (const PrintoutError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("the printout is cut: it ends inside"), std::string::npos) << what;
+        ++cut_errors;
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  EXPECT_GT(cut_tables, 10000);
+  EXPECT_GT(cut_errors, 100);
+}
+
 }  // namespace
 }  // namespace solwave::printout
