@@ -105,26 +105,49 @@ YRange y_range(const Plot& plot) {
   return ticked_range(low, high, 5);
 }
 
-std::string render_svg(const Plot& plot) {
-  const bool report = plot.style == FigureStyle::report;
-  const YRange yr = y_range(plot);
-  const double x_span = plot.x_max > plot.x_min ? plot.x_max - plot.x_min : 1;
-  const double x_step = tick_step(x_span, 10);
-  const double header =
-      kTitleLine + kNoteLine * static_cast<double>(plot.notes.size() + plot.legend.size()) + 30;
-  const std::size_t n = plot.panels.size();
-  const double panel_height = n == 1 ? kSinglePanelHeight : kPanelHeight;
-  const double height = header + static_cast<double>(n) * panel_height +
-                        static_cast<double>(n > 0 ? n - 1 : 0) * kPanelGap + kBottom;
-  auto px = [&](double x) { return kLeft + (x - plot.x_min) / x_span * kPlotWidth; };
+namespace {
 
-  std::string svg;
-  auto out = std::back_inserter(svg);
+// Where things go on the page, shared by the parts of the figure.
+struct Layout {
+  const Plot& plot;
+  bool report;  // the report's style
+  YRange yr;
+  double x_span, x_step;
+  double header;        // above the first panel
+  double panel_height;  // each panel's
+  TickIndices x_ticks, y_ticks;
+  std::size_t panels;
+
+  explicit Layout(const Plot& p)
+      : plot(p),
+        report(p.style == FigureStyle::report),
+        yr(y_range(p)),
+        x_span(p.x_max > p.x_min ? p.x_max - p.x_min : 1),
+        x_step(tick_step(x_span, 10)),
+        header(kTitleLine + kNoteLine * static_cast<double>(p.notes.size() + p.legend.size()) + 30),
+        panel_height(p.panels.size() == 1 ? kSinglePanelHeight : kPanelHeight),
+        x_ticks(tick_indices(p.x_min, p.x_max, x_step)),
+        y_ticks(tick_indices(yr.low, yr.high, yr.step)),
+        panels(p.panels.size()) {}
+
+  double px(double x) const { return kLeft + (x - plot.x_min) / x_span * kPlotWidth; }
+  // The bottom of the last panel.
+  double bottom() const {
+    const double n = static_cast<double>(panels);
+    return header + n * panel_height + (panels > 0 ? n - 1 : 0) * kPanelGap;
+  }
+};
+
+using Out = std::back_insert_iterator<std::string>;
+
+// The title, the notes and the markers every vertex of a curve carries.
+void write_head(Out out, const Layout& at) {
+  const Plot& plot = at.plot;
   fmt::format_to(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
   fmt::format_to(out,
                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
                  "viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"Helvetica, Arial, sans-serif\">\n",
-                 kWidth, std::ceil(height));
+                 kWidth, std::ceil(at.bottom() + kBottom));
   fmt::format_to(out, "<title>{}</title>\n", markup_text(plot.title));
   if (std::any_of(plot.panels.begin(), plot.panels.end(), [](const Panel& panel) {
         return std::any_of(panel.curves.begin(), panel.curves.end(),
@@ -136,7 +159,7 @@ std::string render_svg(const Plot& plot) {
                    "in the string's order, so every extreme is drawn; it has no particle "
                    "dots.</desc>\n",
                    kPlotColumns);
-  if (report) {
+  if (at.report) {
     // The particles: each run's mark at every vertex of its line, as many
     // marks as the plot has runs.
     int marks = 1;
@@ -162,10 +185,6 @@ std::string render_svg(const Plot& plot) {
         "fill=\"#fff\" stroke=\"#000\" stroke-width=\"0.6\"/></marker>\n"
         "</defs>\n");
   }
-  auto marker_of = [&](const Curve& curve) {
-    return report ? fmt::format("mark-{}", mark_of(curve.stroke))
-                  : std::string(curve.stroke == Stroke::dotted ? "open-point" : "point");
-  };
   fmt::format_to(out, "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n");
   fmt::format_to(
       out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"18\">{}</text>\n",
@@ -175,13 +194,16 @@ std::string render_svg(const Plot& plot) {
         out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"13\">{}</text>\n",
         kWidth / 2, kTitleLine + kNoteLine * static_cast<double>(i + 1) - 4,
         markup_text(plot.notes[i]));
+}
 
-  // The legend of an overlay of more than three runs: each stroke drawn
-  // (in the report's style with its mark on it).
+// The legend of an overlay of more than three runs: each stroke drawn (in
+// the report's style with its mark on it).
+void write_legend(Out out, const Layout& at) {
+  const Plot& plot = at.plot;
   for (std::size_t i = 0; i < plot.legend.size(); ++i) {
     const double y = kTitleLine + kNoteLine * static_cast<double>(plot.notes.size() + i + 1) - 8;
     const Stroke stroke = plot.legend[i].first;
-    if (report)
+    if (at.report)
       fmt::format_to(out,
                      "<g class=\"legend\"><polyline points=\"{:.2f},{:.2f} {:.2f},{:.2f} "
                      "{:.2f},{:.2f}\" fill=\"none\" stroke=\"#000\" stroke-width=\"1\"{} "
@@ -198,116 +220,132 @@ std::string render_svg(const Plot& plot) {
                      kWidth / 2 - 150, y, kWidth / 2 - 90, y, dash(stroke), kWidth / 2 - 80, y + 4,
                      markup_text(plot.legend[i].second), stroke_words(stroke));
   }
+}
 
-  const TickIndices x_ticks = tick_indices(plot.x_min, plot.x_max, x_step);
-  const TickIndices y_ticks = tick_indices(yr.low, yr.high, yr.step);
-  const long x_first = x_ticks.first, x_last = x_ticks.last;
-  const long y_first = y_ticks.first, y_last = y_ticks.last;
-
-  for (std::size_t p = 0; p < n; ++p) {
-    const Panel& panel = plot.panels[p];
-    const double top = header + static_cast<double>(p) * (panel_height + kPanelGap);
-    auto py = [&](double y) { return top + (yr.high - y) / (yr.high - yr.low) * panel_height; };
-    fmt::format_to(out, "<g class=\"panel\" id=\"panel-{}\">\n", p + 1);
-    std::string ticks;
-    if (report) {
-      // A line drawing's axes: y up the left side, x along y = 0, each
-      // lettered at its end; ticks out of the y axis and under the x axis.
+// One curve, a polyline per unbroken stretch of its points.
+template <class Py>
+void write_curve(Out out, const Layout& at, const Curve& curve, Py py) {
+  const char* width = at.report ? "1" : "1.1";
+  const std::string marker =
+      at.report ? fmt::format("mark-{}", mark_of(curve.stroke))
+                : std::string(curve.stroke == Stroke::dotted ? "open-point" : "point");
+  std::string points;
+  auto flush = [&] {
+    if (points.empty()) return;
+    if (curve.sampled)
       fmt::format_to(out,
-                     "<path class=\"axes\" d=\"M{0:.2f} {1:.2f}V{2:.2f}M{0:.2f} {3:.2f}H{4:.2f}\" "
-                     "fill=\"none\" stroke=\"#000\" stroke-width=\"0.8\"/>\n",
-                     kLeft, top, top + panel_height, py(0), kLeft + kPlotWidth);
-      for (long k = y_first; k <= y_last; ++k)
-        ticks += fmt::format("M{:.2f} {:.2f}h-5", kLeft, py(static_cast<double>(k) * yr.step));
-      for (long k = x_first; k <= x_last; ++k)
-        ticks += fmt::format("M{:.2f} {:.2f}v4", px(static_cast<double>(k) * x_step), py(0));
-    } else {
-      fmt::format_to(
-          out,
-          "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
-          "stroke=\"#000\" stroke-width=\"0.8\"/>\n",
-          kLeft, top, kPlotWidth, panel_height);
+                     "<polyline class=\"curve {0} sampled\" points=\"{1}\" fill=\"none\" "
+                     "stroke=\"#000\" stroke-width=\"{3}\"{2}/>\n",
+                     stroke_name(curve.stroke), points, dash(curve.stroke), width);
+    else
       fmt::format_to(out,
-                     "<line class=\"axis\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" "
-                     "stroke=\"#999\" stroke-width=\"0.6\"/>\n",
-                     kLeft, py(0), kLeft + kPlotWidth, py(0));
-      // Ticks: y on the left with labels, x along the bottom.
-      for (long k = y_first; k <= y_last; ++k)
-        ticks += fmt::format("M{:.2f} {:.2f}h5", kLeft, py(static_cast<double>(k) * yr.step));
-      for (long k = x_first; k <= x_last; ++k)
-        ticks += fmt::format("M{:.2f} {:.2f}v-5", px(static_cast<double>(k) * x_step),
-                             top + panel_height);
-    }
-    fmt::format_to(out, "<path d=\"{}\" stroke=\"#000\" stroke-width=\"0.8\"/>\n", ticks);
-    const double label_gap = report ? 8 : 4;
-    for (long k = y_first; k <= y_last; ++k)
-      fmt::format_to(
-          out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" font-size=\"11\">{}</text>\n",
-          kLeft - label_gap, py(static_cast<double>(k) * yr.step) + 4, tick_label(k, yr.step));
-    if (report) {
-      fmt::format_to(out,
-                     "<text class=\"letter\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" "
-                     "font-family=\"serif\" font-style=\"italic\" font-size=\"14\">y</text>\n",
-                     kLeft, top - 5);
-      fmt::format_to(out,
-                     "<text class=\"letter\" x=\"{:.2f}\" y=\"{:.2f}\" font-family=\"serif\" "
-                     "font-style=\"italic\" font-size=\"14\">x</text>\n",
-                     kLeft + kPlotWidth + 5, py(0) + 4);
-      fmt::format_to(out,
-                     "<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" "
-                     "font-size=\"14\">{}</text>\n",
-                     kLeft + kPlotWidth, top - 6, markup_text(panel.label));
-    } else {
-      fmt::format_to(out,
-                     "<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"14\">{}</text>\n",
-                     kLeft + 2, top - 6, markup_text(panel.label));
-    }
-    const char* width = report ? "1" : "1.1";
-    for (const Curve& curve : panel.curves) {
-      // One polyline per unbroken stretch of points.
-      const std::string marker = marker_of(curve);
-      std::string points;
-      auto flush = [&] {
-        if (points.empty()) return;
-        if (curve.sampled)
-          fmt::format_to(out,
-                         "<polyline class=\"curve {0} sampled\" points=\"{1}\" fill=\"none\" "
-                         "stroke=\"#000\" stroke-width=\"{3}\"{2}/>\n",
-                         stroke_name(curve.stroke), points, dash(curve.stroke), width);
-        else
-          fmt::format_to(
-              out,
-              "<polyline class=\"curve {0}\" points=\"{1}\" fill=\"none\" stroke=\"#000\" "
-              "stroke-width=\"{4}\"{2} marker-start=\"url(#{3})\" marker-mid=\"url(#{3})\" "
-              "marker-end=\"url(#{3})\"/>\n",
-              stroke_name(curve.stroke), points, dash(curve.stroke), marker, width);
-        points.clear();
-      };
-      for (std::size_t i = 0; i < curve.x.size(); ++i) {
-        if (!std::isfinite(curve.y[i])) {
-          flush();
-          continue;
-        }
-        if (!points.empty()) points += ' ';
-        points += fmt::format("{:.2f},{:.2f}", px(curve.x[i]), py(curve.y[i]));
-      }
+                     "<polyline class=\"curve {0}\" points=\"{1}\" fill=\"none\" stroke=\"#000\" "
+                     "stroke-width=\"{4}\"{2} marker-start=\"url(#{3})\" marker-mid=\"url(#{3})\" "
+                     "marker-end=\"url(#{3})\"/>\n",
+                     stroke_name(curve.stroke), points, dash(curve.stroke), marker, width);
+    points.clear();
+  };
+  for (std::size_t i = 0; i < curve.x.size(); ++i) {
+    if (!std::isfinite(curve.y[i])) {
       flush();
+      continue;
     }
-    fmt::format_to(out, "</g>\n");
+    if (!points.empty()) points += ' ';
+    points += fmt::format("{:.2f},{:.2f}", at.px(curve.x[i]), py(curve.y[i]));
   }
+  flush();
+}
 
-  // x labels under the last panel.
-  const double bottom = header + static_cast<double>(n) * panel_height +
-                        static_cast<double>(n > 0 ? n - 1 : 0) * kPanelGap;
-  for (long k = x_first; k <= x_last; ++k)
+// Panel p: its frame or axes, ticks, labels and curves.
+void write_panel(Out out, const Layout& at, std::size_t p) {
+  const Panel& panel = at.plot.panels[p];
+  const YRange& yr = at.yr;
+  const double top = at.header + static_cast<double>(p) * (at.panel_height + kPanelGap);
+  const double panel_height = at.panel_height;
+  auto py = [&](double y) { return top + (yr.high - y) / (yr.high - yr.low) * panel_height; };
+  auto px = [&](double x) { return at.px(x); };
+  fmt::format_to(out, "<g class=\"panel\" id=\"panel-{}\">\n", p + 1);
+  std::string ticks;
+  if (at.report) {
+    // A line drawing's axes: y up the left side, x along y = 0, each
+    // lettered at its end; ticks out of the y axis and under the x axis.
+    fmt::format_to(out,
+                   "<path class=\"axes\" d=\"M{0:.2f} {1:.2f}V{2:.2f}M{0:.2f} {3:.2f}H{4:.2f}\" "
+                   "fill=\"none\" stroke=\"#000\" stroke-width=\"0.8\"/>\n",
+                   kLeft, top, top + panel_height, py(0), kLeft + kPlotWidth);
+    for (long k = at.y_ticks.first; k <= at.y_ticks.last; ++k)
+      ticks += fmt::format("M{:.2f} {:.2f}h-5", kLeft, py(static_cast<double>(k) * yr.step));
+    for (long k = at.x_ticks.first; k <= at.x_ticks.last; ++k)
+      ticks += fmt::format("M{:.2f} {:.2f}v4", px(static_cast<double>(k) * at.x_step), py(0));
+  } else {
+    fmt::format_to(
+        out,
+        "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
+        "stroke=\"#000\" stroke-width=\"0.8\"/>\n",
+        kLeft, top, kPlotWidth, panel_height);
+    fmt::format_to(out,
+                   "<line class=\"axis\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" "
+                   "stroke=\"#999\" stroke-width=\"0.6\"/>\n",
+                   kLeft, py(0), kLeft + kPlotWidth, py(0));
+    // Ticks: y on the left with labels, x along the bottom.
+    for (long k = at.y_ticks.first; k <= at.y_ticks.last; ++k)
+      ticks += fmt::format("M{:.2f} {:.2f}h5", kLeft, py(static_cast<double>(k) * yr.step));
+    for (long k = at.x_ticks.first; k <= at.x_ticks.last; ++k)
+      ticks += fmt::format("M{:.2f} {:.2f}v-5", px(static_cast<double>(k) * at.x_step),
+                           top + panel_height);
+  }
+  fmt::format_to(out, "<path d=\"{}\" stroke=\"#000\" stroke-width=\"0.8\"/>\n", ticks);
+  const double label_gap = at.report ? 8 : 4;
+  for (long k = at.y_ticks.first; k <= at.y_ticks.last; ++k)
+    fmt::format_to(
+        out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" font-size=\"11\">{}</text>\n",
+        kLeft - label_gap, py(static_cast<double>(k) * yr.step) + 4, tick_label(k, yr.step));
+  if (at.report) {
+    fmt::format_to(out,
+                   "<text class=\"letter\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" "
+                   "font-family=\"serif\" font-style=\"italic\" font-size=\"14\">y</text>\n",
+                   kLeft, top - 5);
+    fmt::format_to(out,
+                   "<text class=\"letter\" x=\"{:.2f}\" y=\"{:.2f}\" font-family=\"serif\" "
+                   "font-style=\"italic\" font-size=\"14\">x</text>\n",
+                   kLeft + kPlotWidth + 5, py(0) + 4);
+    fmt::format_to(out,
+                   "<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" "
+                   "font-size=\"14\">{}</text>\n",
+                   kLeft + kPlotWidth, top - 6, markup_text(panel.label));
+  } else {
+    fmt::format_to(out,
+                   "<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"14\">{}</text>\n",
+                   kLeft + 2, top - 6, markup_text(panel.label));
+  }
+  for (const Curve& curve : panel.curves) write_curve(out, at, curve, py);
+  fmt::format_to(out, "</g>\n");
+}
+
+// The x labels under the last panel.
+void write_foot(Out out, const Layout& at) {
+  const double bottom = at.bottom();
+  for (long k = at.x_ticks.first; k <= at.x_ticks.last; ++k)
     fmt::format_to(
         out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"11\">{}</text>\n",
-        px(static_cast<double>(k) * x_step), bottom + 16, tick_label(k, x_step));
-  if (!report)  // the report's style letters each panel's axis instead
+        at.px(static_cast<double>(k) * at.x_step), bottom + 16, tick_label(k, at.x_step));
+  if (!at.report)  // the report's style letters each panel's axis instead
     fmt::format_to(
         out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"13\">x</text>\n",
         kLeft + kPlotWidth / 2, bottom + 40);
   fmt::format_to(out, "</svg>\n");
+}
+
+}  // namespace
+
+std::string render_svg(const Plot& plot) {
+  const Layout at(plot);
+  std::string svg;
+  auto out = std::back_inserter(svg);
+  write_head(out, at);
+  write_legend(out, at);
+  for (std::size_t p = 0; p < at.panels; ++p) write_panel(out, at, p);
+  write_foot(out, at);
   return svg;
 }
 
