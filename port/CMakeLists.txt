@@ -80,7 +80,11 @@ target_link_libraries(solwave_deck PUBLIC solwave_core solwave_fio solwave_arith
 
 # ---------------------------------------------------------------------------
 # Reading printouts back as data (port/printout/): for diff, plot, analyze.
-add_library(solwave_printout printout/printout_reader.cpp printout/printout_stream.cpp)
+add_library(solwave_printout
+  printout/printed_field.cpp
+  printout/printout_reader.cpp
+  printout/printout_stream.cpp
+)
 target_include_directories(solwave_printout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(solwave_printout PUBLIC solwave_fio fmt::fmt)
 

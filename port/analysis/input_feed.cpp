@@ -209,6 +209,7 @@ void feed_printout(std::istream& in, const std::string& name, RunSink& sink,
           profile.bad = BadValue{static_cast<int>(i), bad_kind(table.y[i])};
       }
       profile.timestep = table.timestep;
+      profile.energy = table.energy;  // a CSV table's energy column, if any
       profile.y = y;
       profile.complete = table.complete;
       profile.line = table.line;

@@ -47,7 +47,7 @@ struct Profile {
   int timestep = 0;              // k
   std::span<const double> y;     // y_{i,k} of P_0 .. P_{N-1}; NaN for a
                                  // field of asterisks
-  std::optional<double> energy;  // the core's E_k (a deck only)
+  std::optional<double> energy;  // E_k: the core's (a deck), or a CSV table's energy column
   bool complete = true;          // false: the printout ends inside this
                                  // table, y holds fewer than N values
   int line = 0;                  // the printout's line of TIMESTEP= (0: a deck)

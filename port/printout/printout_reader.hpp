@@ -4,6 +4,7 @@
 // `solwave analyze` to draw and measure a printout that came from elsewhere.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -30,6 +31,8 @@ struct Table {
   std::vector<Value> y;          // Y(1..N), ten a line
   bool complete = true;          // false: the input ended inside this table (a cut
                                  // printout), so y holds fewer than N values
+  std::optional<double> energy;  // E_k: the energy column of `run --format csv
+                                 // --energy` (its first row's)
 };
 
 struct Run {

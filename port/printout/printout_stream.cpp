@@ -32,6 +32,7 @@
 
 #include "fortran_io/deck_error.hpp"
 #include "printout/plain_field.hpp"
+#include "printout/printed_field.hpp"
 #include "program/facts.hpp"
 
 namespace solwave::printout {
@@ -39,7 +40,6 @@ namespace solwave::printout {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string_view trim(std::string_view text) {
   std::size_t first = text.find_first_not_of(' ');
@@ -56,159 +56,7 @@ std::string shorten(std::string_view line) {
   return line.size() > 40 ? fio::printable(line.substr(0, 40)) + "..." : fio::printable(line);
 }
 
-// F10.5 as both runtimes print nearly every value: up to four columns of
-// blanks, a sign and digits, the point in column 5, five digits (the
-// fields plain_f10_5 accepts, read here one column at a time, with the
-// number). False when the field is of another form, which classify()
-// then reads.
-inline bool fixed_f10_5(const char* f, double* number) {
-  if (f[4] != '.') return false;
-  std::uint32_t fraction = 0;
-  for (int i = 5; i < 10; ++i) {
-    const unsigned digit = static_cast<unsigned char>(f[i]) - unsigned{'0'};
-    if (digit > 9) return false;
-    fraction = fraction * 10 + digit;
-  }
-  int i = 0;
-  while (i < 4 && f[i] == ' ') ++i;
-  const bool negative = i < 4 && f[i] == '-';
-  i += negative;
-  std::uint32_t whole = 0;
-  for (; i < 4; ++i) {
-    const unsigned digit = static_cast<unsigned char>(f[i]) - unsigned{'0'};
-    if (digit > 9) return false;
-    whole = whole * 10 + digit;
-  }
-  if (number) {
-    // An integer below 10^9 over 10^5, both exact: one correctly rounded
-    // division, the nearest double to the decimal, as from_chars gives.
-    const double magnitude = static_cast<double>(whole * 100000u + fraction) / 1e5;
-    *number = negative ? -magnitude : magnitude;  // "-0.00000" is -0.0
-  }
-  return true;
-}
-
-// One field as printed by Iw or Fw.d; nullopt when it is no number of
-// either runtime's spelling. With number null the number itself is not
-// converted (the kind is still told), for checking a table fast.
-std::optional<Value::Kind> classify(std::string_view field, double* number) {
-  if (field.size() == 10 && fixed_f10_5(field.data(), number)) return Value::number;
-  std::string_view t = trim(field);
-  if (t.empty()) return std::nullopt;
-  if (t.front() == '*') {
-    // X3.9-1978 13.5.9: a value that does not fit fills the field with
-    // asterisks; only a whole field of them is an overflow.
-    if (t.size() != field.size() || t.find_first_not_of('*') != std::string_view::npos)
-      return std::nullopt;
-    if (number) *number = kNaN;
-    return Value::overflow;
-  }
-  bool negative = false;
-  std::string_view body = t;
-  if (body.front() == '-' || body.front() == '+') {
-    negative = body.front() == '-';
-    body.remove_prefix(1);
-  }
-  if (body.empty()) return std::nullopt;
-  if (body.front() > '9') {
-    if (body == "NaN" || body == "nan") {
-      if (number) *number = kNaN;
-      return Value::nan;
-    }
-    if (body == "Infinity" || body == "Inf" || body == "inf") {
-      if (number) *number = negative ? -kInf : kInf;
-      return Value::infinity;
-    }
-    return std::nullopt;
-  }
-  // digits [. digits]: Iw prints no point, Fw.d always one, libf2c with no
-  // digit before it.
-  bool digit = false, point = false;
-  std::uint64_t mantissa = 0;
-  int digits = 0, decimals = 0;
-  for (char c : body) {
-    if (c >= '0' && c <= '9') {
-      digit = true;
-      mantissa = mantissa * 10 + static_cast<unsigned>(c - '0');
-      ++digits;
-      decimals += point;
-    } else if (c == '.' && !point) {
-      point = true;
-    } else {
-      return std::nullopt;
-    }
-  }
-  if (!digit) return std::nullopt;
-  if (number && digits <= 15) {
-    // Both exact in a double (below 2^53, 10^15), so one correctly
-    // rounded division gives the nearest double, as from_chars does.
-    static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    const double magnitude = static_cast<double>(mantissa) / kPowers[decimals];
-    *number = negative ? -magnitude : magnitude;
-  } else if (number) {
-    double magnitude = 0;
-    auto [end, error] = std::from_chars(body.data(), body.data() + body.size(), magnitude);
-    if (error != std::errc() || end != body.data() + body.size()) return std::nullopt;
-    *number = negative ? -magnitude : magnitude;  // "-0.00000" is -0.0
-  }
-  return Value::number;
-}
-
-std::optional<Value> parse_value(std::string_view field) {
-  Value value;
-  const std::optional<Value::Kind> kind = classify(field, &value.value);
-  if (!kind) return std::nullopt;
-  value.kind = *kind;
-  value.text = std::string(field);
-  return value;
-}
-
-Value absent_value(std::string text = {}) {
-  Value value;
-  value.kind = Value::absent;
-  value.value = kNaN;
-  value.text = std::move(text);
-  return value;
-}
-
-// A CSV field of `run --format csv`: fmt's shortest decimal of a REAL, or
-// its "nan", "-nan", "inf", "-inf".
-std::optional<Value> csv_value(std::string_view field) {
-  Value value;
-  value.text = std::string(field);
-  std::string_view body = field;
-  const bool negative = !body.empty() && body.front() == '-';
-  if (negative) body.remove_prefix(1);
-  if (body == "nan") {
-    value.kind = Value::nan;
-    value.value = kNaN;
-    return value;
-  }
-  if (body == "inf") {
-    value.kind = Value::infinity;
-    value.value = negative ? -kInf : kInf;
-    return value;
-  }
-  if (body.empty() || !((body.front() >= '0' && body.front() <= '9') || body.front() == '.'))
-    return std::nullopt;
-  double number = 0;
-  auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), number);
-  if (error != std::errc() || end != field.data() + field.size()) return std::nullopt;
-  value.value = number;
-  return value;
-}
-
-std::optional<long> csv_whole(std::string_view field) {
-  long number = 0;
-  auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), number);
-  if (error != std::errc() || end != field.data() + field.size() || field.empty()) return {};
-  return number;
-}
-
 }  // namespace
-
-std::optional<Value> parse_field(std::string_view field) { return parse_value(field); }
 
 class PrintoutStream::Impl {
  public:
@@ -393,6 +241,7 @@ class PrintoutStream::Impl {
       csv_columns_ = static_cast<std::size_t>(std::count(line_.begin(), line_.end(), ',')) + 1;
       if (line_.size() > 29 && line_[29] != ',')
         fail(line_number_, "the CSV header is not run,timestep,t,particle,x,y,v");
+      csv_energy_ = line_ == "run,timestep,t,particle,x,y,v,energy";
       return;
     }
     if (starts_with(line_, "\f") || starts_with(line_, "    N= ")) source_ = Source::carriage;
@@ -753,6 +602,7 @@ class PrintoutStream::Impl {
     long run = 0, timestep = 0, particle = 0;
     Value t, x, y;
     int line = 0;
+    std::optional<double> energy;  // the energy column, when the table has one
   };
 
   // The next data row, or false at the end; "#" lines passed over.
@@ -769,11 +619,11 @@ class PrintoutStream::Impl {
       return false;
     }
     std::string_view rest = line_;
-    std::string_view cells[7];
+    std::string_view cells[8];
     std::size_t count = 0;
     for (;;) {
       const std::size_t comma = rest.find(',');
-      if (count < 7) cells[count] = rest.substr(0, comma);
+      if (count < 8) cells[count] = rest.substr(0, comma);
       ++count;
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 1);
@@ -800,7 +650,13 @@ class PrintoutStream::Impl {
     }
     if (!csv_value(cells[6]))
       fail(line_number_, fmt::format("v is \"{}\", not a number", shorten(cells[6])));
-    row = Row{*whole[0], *whole[1], *whole[2], *reals[0], *reals[1], *reals[2], line_number_};
+    row = Row{*whole[0], *whole[1], *whole[2], *reals[0], *reals[1], *reals[2], line_number_, {}};
+    if (csv_energy_) {
+      const std::optional<Value> energy = csv_value(cells[7]);
+      if (!energy)
+        fail(line_number_, fmt::format("energy is \"{}\", not a number", shorten(cells[7])));
+      row.energy = energy->value;
+    }
     return true;
   }
 
@@ -822,7 +678,10 @@ class PrintoutStream::Impl {
         fail(row.line, fmt::format("timestep {} has more than {} particles, more than a "
                                    "deck's N can be",
                                    timestep, kMaxValues));
-      if (csv_values_.empty()) csv_t_ = row.t;
+      if (csv_values_.empty()) {
+        csv_t_ = row.t;
+        table_.energy = row.energy;
+      }
       if (csv_values_.size() == 1) csv_x1_ = row.x;
       csv_values_.push_back(row.y);
       if (!next_row(row)) break;
@@ -951,7 +810,9 @@ class PrintoutStream::Impl {
   bool started_csv_ = false, have_pending_ = false, csv_table_waiting_ = false;
   Row pending_;
   std::vector<Value> csv_values_;
-  int csv_cut_line_ = 0;  // the row the input ends inside, with no line end
+  int csv_cut_line_ = 0;
+  bool csv_energy_ =
+      false;  // an eighth column, energy (run --energy)  // the row the input ends inside, with no line end
   Value csv_t_, csv_x1_;
 
   friend class PrintoutStream;
