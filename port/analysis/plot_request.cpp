@@ -94,11 +94,21 @@ std::vector<std::string> figure_mismatches(const Figure& figure,
   for (std::size_t j = 0; j < runs.size() && j < figure.eps.size(); ++j) {
     const RunHeader& run = *runs[j];
     const double eps = figure.eps[j];
+    // The run's own figure, if it is one, to say which it is.
+    std::string own;
+    for (const Figure& other : figures())
+      if (other.number != figure.number && figure_matches(other, run, 0))
+        own = fmt::format(" (it is figure {}'s run)", other.number);
     if (std::abs(run.eps - eps) > 1e-6 || std::abs(run.timestep - figure.timestep) > 1e-9)
       warnings.push_back(
-          fmt::format("figure {} is eps = {}, dt = {}; run {} of the input has eps = {}, dt = {}",
+          fmt::format("figure {} is eps = {}, dt = {}; run {} of the input has eps = {}, dt = {}{}",
                       figure.number, short_number(eps), short_number(figure.timestep), run.number,
-                      short_number(run.eps), short_number(run.timestep)));
+                      short_number(run.eps), short_number(run.timestep), own));
+    else if (run.velocities != figure.velocities)
+      warnings.push_back(fmt::format(
+          "figure {}'s velocities are {}; run {} of the input has {}: it is not the figure's run{}",
+          figure.number, velocities_of(figure.velocities), run.number,
+          velocities_of(run.velocities), own));
   }
   return warnings;
 }
@@ -404,9 +414,15 @@ Plot PlotBuilder::finish() {
   }
   const bool same_last =
       std::all_of(runs.begin(), runs.end(), [&](const Kept* k) { return last_of(k->run) == last; });
-  plot.notes.push_back(fmt::format("particles P{} to {}, x = {} to {}; y as printed", first,
+  // A printout's y are as FORMAT 2003 printed them; a deck's are the
+  // program's REALs, a CSV table's their exact decimals.
+  const bool printed = std::any_of(runs.begin(), runs.end(), [](const Kept* k) {
+    return k->run.provenance == Provenance::printout;
+  });
+  plot.notes.push_back(fmt::format("particles P{} to {}, x = {} to {}; y {}", first,
                                    same_last ? fmt::format("P{}", last) : "the last",
-                                   short_number(plot.x_min), short_number(plot.x_max)));
+                                   short_number(plot.x_min), short_number(plot.x_max),
+                                   printed ? "as printed" : "exact, as the run computed it"));
 
   auto drawn = [&](const Kept& k, int t, Stroke stroke) {
     Curve c = *curve(k, t);

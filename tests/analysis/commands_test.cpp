@@ -83,6 +83,46 @@ TEST(Commands, AnalyzeFindsFigure6sMergeAndSeparation) {
   EXPECT_NE(csv.out.find(",merge,1+2\n"), std::string::npos);
 }
 
+TEST(Commands, AFigureAskedOfAnotherFiguresRunIsWarnedOf) {
+  // Figure 6's deck is no Figure 7 (the right-end velocities differ): both
+  // commands say so, and which figure the run is.
+  for (const char* command : {"plot", "analyze"}) {
+    const Outcome o = solwave(std::string(command) + " --figure 7 " + deck_path("fig06"));
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("warning: figure 7's velocities are 60 50 40 30 20 10 10 0 0 10 20 30 "
+                         "40; run 1 of the input has 60 50 40 30 20 10 10 20 30 40 0 50 60: it is "
+                         "not the figure's run (it is figure 6's run)"),
+              std::string::npos)
+        << command << ": " << o.err;
+  }
+  EXPECT_EQ(solwave("plot --figure 6 " + deck_path("fig06")).err, "");
+}
+
+TEST(Commands, ExactValuesAreNotCalledPrinted) {
+  const Outcome deck = solwave("plot --timesteps 15 " + deck_path("fig01"));
+  EXPECT_NE(deck.out.find("; y exact, as the run computed it"), std::string::npos);
+  const Outcome printout = solwave("plot --timesteps 15 " + golden_path("gfortran", "fig01"));
+  EXPECT_NE(printout.out.find("; y as printed"), std::string::npos);
+}
+
+TEST(Commands, AnalyzeReadsTheEnergyColumnOfACsvTable) {
+  const Outcome o = run_shell(kSolwave + " run --format csv --energy " + deck_path("fig06") +
+                              " | " + kSolwave + " analyze --format csv --timesteps 0,215");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const Outcome deck = solwave("analyze --format csv --timesteps 0,215 " + deck_path("fig06"));
+  // The same energies as the deck's, to the CSV's shortest decimals.
+  auto energy_of = [](const std::string& csv, const std::string& row) {
+    const std::size_t at = csv.find(row);
+    if (at == std::string::npos) return std::string("(none)");
+    const std::size_t start = at + row.size();
+    return csv.substr(start, csv.find(',', start) - start);
+  };
+  const std::string e215 = energy_of(o.out, "\n1,215,0.215,");
+  EXPECT_NE(e215, "");
+  EXPECT_NE(e215, "(none)");
+  EXPECT_NEAR(std::stod(e215), std::stod(energy_of(deck.out, "\n1,215,0.215,")), 1e-3);
+}
+
 TEST(Commands, ErrorsNameTheInputAndExit2) {
   Outcome o = solwave("plot --figure 8 " + deck_path("fig06"));
   EXPECT_TRUE(
@@ -111,7 +151,7 @@ TEST(Commands, ErrorsNameTheInputAndExit2) {
   EXPECT_EQ(o.status, 0);
   EXPECT_EQ(o.err, "solwave: " + deck_path("fig01") +
                        ": warning: figure 6 is eps = 0.02, dt = 0.001; run 1 of the input has "
-                       "eps = 0, dt = 0.001\n");
+                       "eps = 0, dt = 0.001 (it is figure 1's run)\n");
 }
 
 }  // namespace

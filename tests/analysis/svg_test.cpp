@@ -239,10 +239,13 @@ TEST(Svg, RequestsTheInputCannotServe) {
   EXPECT_THROW(make_plot(series, request, warnings), PlotError);
   request.figure = 4;  // two runs
   EXPECT_THROW(make_plot(series, request, warnings), PlotError);
-  request.figure = 7;  // the same timesteps, eps and dt: drawn, nothing to tell
+  request.figure = 7;  // the same timesteps, eps and dt: drawn, and told which figure it is
   warnings.clear();
   EXPECT_NO_THROW(make_plot(series, request, warnings));
-  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("it is not the figure's run (it is figure 6's run)"),
+            std::string::npos)
+      << warnings[0];
   request = PlotRequest{};
   request.first_particle = 90;
   request.last_particle = 101;  // P100 is the last
@@ -262,7 +265,7 @@ TEST(Svg, RequestsTheInputCannotServe) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0],
             "figure 6 is eps = 0.02, dt = 0.001; run 1 of the input has eps = 0, "
-            "dt = 0.001");
+            "dt = 0.001 (it is figure 1's run)");
 }
 
 TEST(Svg, EveryRunSkipsThoseWithoutAString) {
