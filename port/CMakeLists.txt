@@ -112,6 +112,7 @@ add_library(solwave_tools
   tools/printout_diff.cpp
   tools/punch_deck.cpp
   tools/punch_spec.cpp
+  tools/unread_cards.cpp
 )
 target_include_directories(solwave_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(solwave_tools PUBLIC solwave_deck solwave_printout fmt::fmt PRIVATE yaml-cpp)

@@ -119,7 +119,7 @@ class DeckFeed : public core::Observer<float> {
 };
 
 void feed_deck(std::istream& in, const std::string& name, RunSink& sink,
-               std::ostream& core_warnings) {
+               const FeedOptions& feed_options, std::ostream& core_warnings) {
   fio::CardReader cards(in, name, fio::BlankMode::null);
   fio::Printer printer(fio::Dialect::gfortran);  // holds nothing: no table is printed
   DeckFeed feed(sink);
@@ -128,6 +128,7 @@ void feed_deck(std::istream& in, const std::string& name, RunSink& sink,
   options.observer = &feed;
   core::run_deck(cards, printer, options, core_warnings);
   feed.finish();
+  if (feed_options.after_stop) feed_options.after_stop(cards);
 }
 
 // A printout's header as a RunHeader; the values as printed, unless given.
@@ -241,7 +242,7 @@ InputKind feed_input(std::istream& in, const std::string& name, RunSink& sink,
   Replay replay(std::move(first), source);
   std::istream again(&replay);
   again.exceptions(std::ios::badbit);
-  if (kind == InputKind::deck) feed_deck(again, name, sink, core_warnings);
+  if (kind == InputKind::deck) feed_deck(again, name, sink, options, core_warnings);
   else feed_printout(again, name, sink, options, warn);
   return kind;
 }

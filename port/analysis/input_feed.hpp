@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "analysis/run_sink.hpp"
+#include "fortran_io/card_reader.hpp"
 
 namespace solwave::analysis {
 
@@ -25,6 +26,9 @@ InputKind detect_input(std::string_view first_line);
 struct FeedOptions {
   // For a printout, which prints DX to F5.3 and DT to F7.5: the deck's values.
   std::optional<double> dx, dt;
+  // For a deck, if given: called with its card reader after the program's
+  // STOP, for the cards no READ takes (the command warns of them as run does).
+  std::function<void(fio::CardReader&)> after_stop;
 };
 
 // Reads in to its end, feeding sink. A bad deck throws fio::DeckError, a bad

@@ -209,8 +209,8 @@ void CardDecoder::read_record(std::size_t size, std::string& record, const char*
   }
   if (!record.empty() && record.size() < size)
     fail(static_cast<int>(record.size()) / (size == kBinaryRecord ? 2 : 1) + 1,
-         fmt::format("the deck ends inside the card: a record of {} bytes, where {} have {}",
-                     record.size(), what, size));
+         fmt::format("the deck ends inside the card: a record of {} byte{}, where {} have {}",
+                     record.size(), record.size() == 1 ? "" : "s", what, size));
 }
 
 char CardDecoder::punched_character(Punches punches, int column) const {
@@ -294,8 +294,9 @@ bool CardDecoder::decode_card() {
         const int c = peek_byte();
         const int column = static_cast<int>(i / 2) + 1;
         if (c == traits_type::eof() || (i > 0 && (c & kRecordMark)))
-          fail(column, fmt::format("a CBN record of {} bytes, where a card has 160{}", i,
-                                   c == traits_type::eof() ? " (the deck ends)" : ""));
+          fail(column,
+               fmt::format("a CBN record of {} byte{}, where a card has 160{}", i,
+                           i == 1 ? "" : "s", c == traits_type::eof() ? " (the deck ends)" : ""));
         if (i == 0 && !(c & kRecordMark))
           fail(1, fmt::format("the card's first byte {} has no record mark (bit 7): a CBN card "
                               "is 160 bytes",

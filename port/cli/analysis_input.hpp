@@ -75,8 +75,10 @@ int stream_input(const std::string& path, const analysis::FeedOptions& options,
   auto warn = [&](const std::string& text) { diagnose("{}: warning: {}", shown, text); };
   try {
     // A deck may be on any card medium (--cards); a printout reads as text.
-    analysis::feed_input(card_media_stream(*input), input->name(), sink, options,
-                         diagnostic_stream(), warn);
+    analysis::FeedOptions feed = options;
+    if (input->regular_file()) feed.after_stop = warn_of_cards_after_stop;
+    analysis::feed_input(card_media_stream(*input), input->name(), sink, feed, diagnostic_stream(),
+                         warn);
     return finish(shown, warn);
   } catch (const fio::DeckError& error) {
     diagnose("{}", explain_card_error(error));

@@ -11,6 +11,7 @@
 #include "cli/choice.hpp"
 #include "fortran_io/card_reader.hpp"
 #include "tools/deck_punch.hpp"
+#include "tools/unread_cards.hpp"
 
 namespace solwave::cli {
 
@@ -139,6 +140,9 @@ class AnnotatingBuffer : public std::streambuf {
   static std::string annotate(const std::string& line) {
     const cards::CardDecoder* decoder = open_medium().decoder.get();
     if (!decoder) return line;
+    // A card never read is warned of alike by every command, its punches
+    // unsaid (tools/unread_cards.hpp).
+    if (line.find(" is never read: ") != std::string::npos) return line;
     std::size_t kind = line.find(": warning: ");
     if (kind == std::string::npos) kind = line.find(": error: ");
     if (kind == std::string::npos) return line;
@@ -183,6 +187,15 @@ std::ostream& card_media_annotated(std::ostream& to) {
   static AnnotatingBuffer buffer(to);
   static std::ostream stream(&buffer);
   return stream;
+}
+
+void warn_of_cards_after_stop(fio::CardReader& cards) {
+  try {
+    for (const tools::UnreadCardWarning& warning : tools::read_unread_cards(cards))
+      diagnose("{}:{}:{}: warning: {}", cards.deck_name(), warning.card, warning.column,
+               warning.message);
+  } catch (const DeckReadError&) {
+  }
 }
 
 std::string punch_media(const std::string& text_deck, const std::string& name) {

@@ -18,6 +18,7 @@
 #include "cards/card_media.hpp"
 #include "cli/deck_input.hpp"
 #include "cli/diagnostics.hpp"
+#include "fortran_io/card_reader.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
@@ -49,6 +50,12 @@ std::string explain_card_error(const fio::DeckError& error);
 // COLUMN: warning: ..."): each line goes to `to` with, for a deck of punches
 // or EBCDIC, the punches of the column it names.
 std::ostream& card_media_annotated(std::ostream& to);
+
+// The cards of the deck after the program's STOP, read to its end and
+// warned of as every command warns of them (tools/unread_cards.hpp); a read
+// that fails there ends them quietly. Only for a deck in a regular file: from
+// a pipe or a terminal the command would otherwise wait after the STOP.
+void warn_of_cards_after_stop(fio::CardReader& cards);
 
 // The text deck punch made, on the medium of --cards; throws
 // tools::PunchError when a character has no code on it.

@@ -137,28 +137,6 @@ void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer&
   diagnostic_stream().flush();
 }
 
-// As `solwave check` says it: cards after the STOP, which nothing reads.
-// Only a deck in a regular file is read to its end: from a pipe or a
-// terminal the command would otherwise wait after the STOP for more cards.
-void warn_of_cards_after_stop(fio::CardReader& cards) {
-  const int last_read = cards.cards_read();
-  try {
-    while (cards.next_card()) {
-    }
-  } catch (const fio::DeckError&) {
-  } catch (const DeckReadError&) {
-  }
-  const int unread = cards.cards_read() - last_read;
-  if (unread == 1)
-    diagnose("{}:{}:1: warning: card {} is never read: the program stops (STOP) after card {}",
-             cards.deck_name(), last_read + 1, last_read + 1, last_read);
-  else if (unread > 1)
-    diagnose(
-        "{}:{}:1: warning: cards {}-{} are never read: the program stops (STOP) after card "
-        "{}",
-        cards.deck_name(), last_read + 1, last_read + 1, cards.cards_read(), last_read);
-}
-
 }  // namespace
 
 int run_command(const RunOptions& options) {

@@ -22,7 +22,8 @@
 //     tension its largest initial velocity makes;
 //   - a second velocity card on a string of N != 101: READ 1004 fills
 //     V(JV2..100) whatever N is, which is the right end only for N = 101;
-//   - cards after the STOP, which nothing reads.
+//   - cards after the STOP, which nothing reads, and the first of them that
+//     cannot be decoded (tools/unread_cards.hpp), as every command says it.
 // The first error (a field that cannot be read, the end of the deck, or a
 // value at which run stops) ends the check, as it ends a run.
 #include "tools/deck_check.hpp"
@@ -45,6 +46,7 @@
 #include "fortran_io/edit_input.hpp"
 #include "program/facts.hpp"
 #include "tools/deck_listing.hpp"
+#include "tools/unread_cards.hpp"
 
 namespace solwave::tools {
 
@@ -102,20 +104,9 @@ class DeckCheck : public fio::ReadObserver, private core::DeckVisitor<float> {
       diagnose(error.card(), error.column(), error.message(), true);
       return;
     }
-    const int last_read = reader_.cards_read();
     reading_past_stop_ = true;
-    while (reader_.next_card()) {
-    }
-    const int unread = reader_.cards_read() - last_read;
-    if (unread > 0)
-      diagnose(last_read + 1, 1,
-               unread == 1 ? fmt::format("card {} is never read: the program stops (STOP) "
-                                         "after card {}",
-                                         last_read + 1, last_read)
-                           : fmt::format("cards {}-{} are never read: the program stops (STOP) "
-                                         "after card {}",
-                                         last_read + 1, reader_.cards_read(), last_read),
-               false);
+    for (const UnreadCardWarning& warning : read_unread_cards(reader_))
+      diagnose(warning.card, warning.column, warning.message, false);
   }
 
   std::vector<Statement> statements;

@@ -101,9 +101,12 @@ std::size_t write_listing(std::ostream& out, const std::string& name, fio::Blank
       if (diagnostics[next].card == card.number) write_diagnostic(out, diagnostics[next]);
     }
   }
-  // An error past the last card: the end of the deck.
+  // Past the last card: the end of the deck, or a card that cannot be decoded
+  // (the reader's message of the end begins so, as fio::ReadStatement words it).
   if (next < diagnostics.size()) {
-    out << fmt::format("\n{:>5} (end of the deck)\n", diagnostics[next].card);
+    const bool end = diagnostics[next].message.starts_with("end of deck");
+    out << fmt::format("\n{:>5} ({})\n", diagnostics[next].card,
+                       end ? "end of the deck" : "not a card that can be decoded");
     const int card = diagnostics[next].card;
     for (; next < diagnostics.size() && diagnostics[next].card == card; ++next) {
       ++visits;

@@ -131,6 +131,40 @@ TEST(Check, CardsAfterTheStop) {
   EXPECT_EQ(three.result.cards, 9);
 }
 
+// A card after the STOP that is no card (here a line longer than a card
+// reader takes) is warned of as never read, with the reader's reason, and
+// ends the read: it used to escape check's walk and abort the command.
+TEST(Check, ACardAfterTheStopThatCannotBeDecoded) {
+  const std::string too_long(70000, 'X');
+  const Checked c = check(kClean + too_long);
+  EXPECT_EQ(c.diagnostics,
+            "t.deck:7:65537: warning: card 7 is never read: the program stops (STOP) after "
+            "card 6; nor can it be decoded: card 7 is longer than 65536 columns: not a card of a "
+            "deck (a card is 80 columns; a FORMAT reads no further)\n");
+  EXPECT_EQ(c.result.status(), 1);
+  EXPECT_EQ(c.result.cards, 6);
+  EXPECT_NE(c.listing.find("\n    7 (not a card that can be decoded)\n      warning: column "
+                           "65537: card 7 is never read"),
+            std::string::npos)
+      << c.listing;
+  // After cards that read, the two warnings, each at its card.
+  const Checked after = check(kClean + "\n\n" + too_long + "\n  101\n");
+  EXPECT_EQ(after.diagnostics,
+            "t.deck:7:1: warning: cards 7-8 are never read: the program stops (STOP) after "
+            "card 6\n"
+            "t.deck:9:65537: warning: card 9 is never read: the program stops (STOP) after "
+            "card 6; nor can it be decoded: card 9 is longer than 65536 columns: not a card of a "
+            "deck (a card is 80 columns; a FORMAT reads no further)\n");
+  EXPECT_EQ(after.result.cards, 8);
+  // Before the STOP it is the error that ends the run, listed at its card.
+  const Checked before = check(kConstants + kString + too_long);
+  EXPECT_EQ(before.result.status(), 2);
+  EXPECT_NE(before.listing.find("\n    3 (not a card that can be decoded)\n      error: column "
+                                "65537: card 3 is longer"),
+            std::string::npos)
+      << before.listing;
+}
+
 TEST(Check, ValuesTheProgramCannotTake) {
   // N > 510 and JV > 510: warnings (the core runs them).
   const Checked big = check(kConstants + "  600    1    1\n" + kTimestep + "    1  520  101\n" +
