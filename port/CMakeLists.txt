@@ -101,11 +101,13 @@ target_include_directories(solwave_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(solwave_analysis PUBLIC solwave_deck solwave_printout fmt::fmt)
 
 # ---------------------------------------------------------------------------
-# Tools for card decks and printouts (port/tools/): check, punch, diff.
+# Tools for card decks and printouts (port/tools/): check, punch, diff, and
+# the picture of a deck as punched cards (cards show).
 # yaml-cpp reads punch's spec files (YAML, and JSON as YAML's subset) and
 # keeps every scalar as its text, so a value is punched as the decimal given.
 find_package(yaml-cpp REQUIRED)
 add_library(solwave_tools
+  tools/card_picture.cpp
   tools/deck_check.cpp
   tools/deck_listing.cpp
   tools/deck_punch.cpp
@@ -115,15 +117,17 @@ add_library(solwave_tools
   tools/unread_cards.cpp
 )
 target_include_directories(solwave_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(solwave_tools PUBLIC solwave_deck solwave_printout fmt::fmt PRIVATE yaml-cpp)
+target_link_libraries(solwave_tools PUBLIC solwave_deck solwave_printout solwave_cards fmt::fmt
+  PRIVATE yaml-cpp)
 
 # ---------------------------------------------------------------------------
 # Card media below the card reader (port/cards/): column binary, EBCDIC,
 # card images and SIMH's formats decoded into text cards and written back,
-# through the 029 and 026 keypunch tables; and the picture of a deck.
-add_library(solwave_cards cards/punch_codes.cpp cards/card_media.cpp cards/card_picture.cpp)
+# through the 029 and 026 keypunch tables. They know the card reader and
+# nothing above it; the picture of a deck, which walks it, is a tool.
+add_library(solwave_cards cards/punch_codes.cpp cards/card_media.cpp)
 target_include_directories(solwave_cards PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(solwave_cards PUBLIC solwave_deck fmt::fmt)
+target_link_libraries(solwave_cards PUBLIC solwave_fio fmt::fmt)
 
 # The study of docs/arithmetic.md (docs/arithmetic/regenerate.sh runs it;
 # tests/arith checks that its tables are up to date).

@@ -1,16 +1,20 @@
 // `solwave cards convert|show`: a deck from one card medium to another, and
 // a picture of the deck as punched cards (cards/card_media.hpp,
-// cards/card_picture.hpp).
+// tools/card_picture.hpp).
 //
 //   solwave cards convert [--cards F] [--keypunch K] --to F [--to-keypunch K] [-o FILE] [DECK]
-//   solwave cards show [--cards F] [--keypunch K] [--blank null|zero] [-o FILE.svg] [DECK]
+//   solwave cards show [--cards F] [--keypunch K] [--blank null|zero] [--cards-from N]
+//                      [--cards-to N] [-o FILE.svg] [DECK]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,7 +22,7 @@
 #include <vector>
 
 #include "cards/card_media.hpp"
-#include "cards/card_picture.hpp"
+#include "tools/card_picture.hpp"
 #include "cli/card_media_options.hpp"
 #include "cli/choice.hpp"
 #include "cli/command_options.hpp"
@@ -28,6 +32,8 @@
 #include "cli/output_file.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/card_reader.hpp"
+#include "tools/card_picture.hpp"
+#include "tools/unread_cards.hpp"
 
 namespace solwave::cli {
 
@@ -39,6 +45,9 @@ struct CardsOptions {
   cards::Format to = cards::Format::text;
   std::optional<cards::Keypunch> to_keypunch;
   fio::BlankMode blank = fio::BlankMode::null;
+  cards::CardRange range;
+  bool range_to_given = false;
+  bool svg = true;
 };
 
 // The output file or standard output (output_file.hpp: never one of the
@@ -118,29 +127,41 @@ int show_command(const CardsOptions& options) {
   // Refused before the deck is read when it is the deck itself.
   Output out(options.output, options.deck, "the picture");
   if (!out.ok()) return out.finish(false);
-  std::string text;
-  std::string name;
-  const int status = for_each_card(options.deck, options.blank,
-                                   [&](const std::string& card, int, const std::string& deck) {
-                                     text += card;
-                                     text += '\n';
-                                     name = deck;
-                                     return true;
-                                   });
-  if (status != 0) {
-    out.finish(false);
-    return status;
-  }
+  const std::string name = options.deck == "-" ? "<stdin>" : options.deck;
+  const cards::Keypunch keypunch = card_media_choice().keypunch;
   try {
-    const std::vector<cards::PictureCard> pictures =
-        cards::picture_cards(text, name, card_media_choice().keypunch, options.blank);
-    out.write(cards::render_cards_svg(pictures, name, card_media_choice().keypunch));
+    DeckInput deck(options.deck);
+    fio::CardReader reader(card_media_stream(deck), deck.name(), options.blank);
+    const cards::DeckPicture picture = cards::picture_cards(reader, keypunch, options.range);
+    for (const tools::UnreadCardWarning& warning : picture.unread)
+      diagnose("{}:{}:{}: warning: {}", deck.name(), warning.card, warning.column, warning.message);
+    const int from = options.range.from;
+    const int drawn = static_cast<int>(picture.cards.size());
+    const std::string of = picture.whole_deck
+                               ? fmt::format("{}", picture.cards_read)
+                               : fmt::format("a deck of more than {}", picture.cards_read);
+    std::string count;
+    if (drawn == picture.cards_read && picture.whole_deck)
+      count = drawn == 1 ? "1 card" : fmt::format("{} cards", drawn);
+    else if (drawn == 0)
+      count = fmt::format("no card drawn: card {} is past the deck's {}", from, of);
+    else
+      count = fmt::format("cards {}-{} of {} drawn; --cards-from and --cards-to draw others", from,
+                          from + drawn - 1, of);
+    cards::write_cards_svg(picture.cards, deck.name(), count, keypunch,
+                           [&out](std::string_view bytes) { out.write(bytes); });
     return out.finish();
+  } catch (const DeckOpenError& error) {
+    out.finish(false);
+    diagnose("{}:0:0: error: {}", name, error.what());
+  } catch (const DeckReadError& error) {
+    out.finish(false);
+    diagnose("{}: error: cannot read the deck: {}", name, error.what());
   } catch (const fio::DeckError& error) {
     out.finish(false);
-    diagnose("{}", error.what());
-    return 2;
+    diagnose("{}", explain_card_error(error));
   }
+  return 2;
 }
 
 }  // namespace
@@ -191,7 +212,47 @@ void add_cards_command(CLI::App& app, int& status) {
   add_choice<fio::BlankMode>(*show, "--blank", options->blank,
                              {{"null", fio::BlankMode::null}, {"zero", fio::BlankMode::zero}},
                              "read the fields as run --blank would (default null)");
-  show->callback([options, &status] { status = exit_status(show_command(*options)); });
+  show->add_option("--cards-from", options->range.from,
+                   fmt::format("the first card to draw (default 1); at most {} are drawn",
+                               cards::kMaxCardsDrawn))
+      ->option_text("N")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  show->add_option("--cards-to", options->range.to,
+                   fmt::format("the last card to draw (default: the {}th from --cards-from)",
+                               cards::kMaxCardsDrawn))
+      ->option_text("N")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))
+      ->each([options](const std::string&) { options->range_to_given = true; });
+  add_choice<bool>(*show, "--format", options->svg, {{"svg", true}},
+                   "the picture's format: SVG, the only one (open it in a browser)");
+  show->callback([options, &status] {
+    // The picture is SVG: a file named for a raster or PDF would not open.
+    const std::string& output = options->output;
+    const std::size_t dot = output.rfind('.');
+    if (output != "-" && dot != std::string::npos && output.find('/', dot) == std::string::npos) {
+      std::string extension = output.substr(dot + 1);
+      for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (extension == "png" || extension == "pdf" || extension == "jpg" || extension == "jpeg") {
+        diagnose("{}: error: not written: cards show draws SVG only; name the file .svg",
+                 fio::printable(output));
+        status = exit_status(2);
+        return;
+      }
+    }
+    cards::CardRange& range = options->range;
+    if (!options->range_to_given)
+      range.to = range.from +
+                 std::min(cards::kMaxCardsDrawn - 1, std::numeric_limits<int>::max() - range.from);
+    if (range.to < range.from || range.to - range.from >= cards::kMaxCardsDrawn) {
+      diagnose(
+          "error: --cards-from {} --cards-to {}: a picture draws 1 to {} cards, so that a "
+          "browser can open it",
+          range.from, range.to, cards::kMaxCardsDrawn);
+      status = exit_status(2);
+      return;
+    }
+    status = exit_status(show_command(*options));
+  });
 }
 
 }  // namespace solwave::cli

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/unread_cards.hpp"
+
 namespace solwave::tools::detail {
 
 namespace {
@@ -101,10 +103,9 @@ std::size_t write_listing(std::ostream& out, const std::string& name, fio::Blank
       if (diagnostics[next].card == card.number) write_diagnostic(out, diagnostics[next]);
     }
   }
-  // Past the last card: the end of the deck, or a card that cannot be decoded
-  // (the reader's message of the end begins so, as fio::ReadStatement words it).
+  // Past the last card: the end of the deck, or a card that cannot be decoded.
   if (next < diagnostics.size()) {
-    const bool end = diagnostics[next].message.starts_with("end of deck");
+    const bool end = ends_the_deck(diagnostics[next].message);
     out << fmt::format("\n{:>5} ({})\n", diagnostics[next].card,
                        end ? "end of the deck" : "not a card that can be decoded");
     const int card = diagnostics[next].card;

@@ -27,4 +27,9 @@ struct UnreadCardWarning {
 // I/O error) is not caught.
 std::vector<UnreadCardWarning> read_unread_cards(fio::CardReader& reader);
 
+// Whether the message of an error at a card the reader never gave is the
+// end of the deck (a READ that needs a card: fio::ReadStatement words it
+// "end of deck: ..."), not a card that cannot be decoded.
+bool ends_the_deck(const std::string& message);
+
 }  // namespace solwave::tools

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cards/card_picture.hpp"
+#include "tools/card_picture.hpp"
 #include "cards/media_helpers.hpp"
 #include "support/files.hpp"
 

@@ -1,7 +1,8 @@
-#include "cards/card_picture.hpp"
+#include "tools/card_picture.hpp"
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <sstream>
 
 #include "deck/deck_cards.hpp"
@@ -13,21 +14,29 @@ namespace solwave::cards {
 
 namespace {
 
-// Collects each READ, each card and each field as the walk of the deck
-// reads them, as check's listing does.
+// Collects each card of the range, each READ and each field as the walk of
+// the deck reads them, as check's listing does.
 class FieldCollector : public fio::ReadObserver, public core::DeckVisitor<float> {
  public:
-  explicit FieldCollector(std::vector<PictureCard>& cards) : cards_(cards) {}
+  FieldCollector(std::vector<PictureCard>& cards, Keypunch keypunch, const std::string& deck,
+                 CardRange range)
+      : cards_(cards), keypunch_(keypunch), deck_(deck), range_(range) {}
   void statement(std::string_view label, std::string_view format) override {
     statement_ = fmt::format("READ {} {}", label, format);
   }
-  void card(int number, const std::string&) override {
-    if (number >= 1 && static_cast<std::size_t>(number) <= cards_.size())
-      cards_[static_cast<std::size_t>(number) - 1].statement = statement_;
+  void card(int number, const std::string& text) override {
+    PictureCard picture;
+    picture.number = number;
+    picture.punches = punch_card(keypunch_, text, deck_, number);
+    drawn_ = number >= range_.from && number <= range_.to;
+    if (!drawn_) return;
+    picture.text = text.substr(0, kColumns);
+    picture.text.resize(kColumns, ' ');
+    picture.statement = after_walk_ ? std::string() : statement_;
+    cards_.push_back(std::move(picture));
   }
   void field(const fio::FieldRead& read) override {
-    const int number = read.where.card;
-    if (number < 1 || static_cast<std::size_t>(number) > cards_.size()) return;
+    if (!drawn_ || cards_.empty() || cards_.back().number != read.where.card) return;
     PictureField field;
     field.first_column = read.where.first_column;
     field.last_column = read.where.last_column;
@@ -38,15 +47,29 @@ class FieldCollector : public fio::ReadObserver, public core::DeckVisitor<float>
     field.implied_point = read.edit.descriptor == 'F' && read.edit.digits > 0 &&
                           read.where.text.find('.') == std::string::npos &&
                           read.where.text.find_first_of("123456789") != std::string::npos;
-    cards_[static_cast<std::size_t>(number) - 1].fields.push_back(field);
+    cards_.back().fields.push_back(field);
   }
   void run(const core::ConstantsCard<float>&, const core::StringCard&,
            const core::TimestepCard<float>&, const core::VelocityCard&,
            const std::vector<float>&) override {}
+  void end_walk() { after_walk_ = true; }
 
  private:
   std::vector<PictureCard>& cards_;
+  Keypunch keypunch_;
+  const std::string& deck_;
+  CardRange range_;
   std::string statement_;
+  bool after_walk_ = false, drawn_ = false;
+};
+
+// Clears the reader's observer however the picture ends.
+struct Observing {
+  Observing(fio::CardReader& reader, fio::ReadObserver* observer) : reader(reader) {
+    reader.set_observer(observer);
+  }
+  ~Observing() { reader.set_observer(nullptr); }
+  fio::CardReader& reader;
 };
 
 std::string escape(std::string_view text) {
@@ -66,47 +89,58 @@ std::string escape(std::string_view text) {
 
 }  // namespace
 
-std::vector<PictureCard> picture_cards(const std::string& deck_text, const std::string& deck,
-                                       Keypunch keypunch, fio::BlankMode blank) {
-  std::vector<PictureCard> cards;
-  {
-    std::istringstream in(deck_text);
-    fio::CardReader reader(in, deck, blank);
-    while (std::optional<std::string> card = reader.next_card()) {
-      PictureCard picture;
-      picture.number = reader.cards_read();
-      picture.punches = punch_card(keypunch, *card, deck, picture.number);
-      picture.text = std::string(*card).substr(0, kColumns);
-      picture.text.resize(kColumns, ' ');
-      cards.push_back(std::move(picture));
-    }
-  }
-  std::istringstream in(deck_text);
-  fio::CardReader reader(in, deck, blank);
-  FieldCollector collector(cards);
-  reader.set_observer(&collector);
+DeckPicture picture_cards(fio::CardReader& reader, Keypunch keypunch, CardRange range) {
+  DeckPicture picture;
+  FieldCollector collector(picture.cards, keypunch, reader.deck_name(), range);
+  Observing observing(reader, &collector);
   core::DeckCards<float> deck_cards(reader);
+  bool stopped = false;
   try {
     core::walk_deck(deck_cards, collector);
-  } catch (const fio::DeckError&) {
-    // The picture still shows every card; the fields stop where a run would.
+    stopped = true;
+  } catch (const fio::DeckError& error) {
+    // A card that cannot be decoded ends the deck here, as it ends a run;
+    // after a bad field (or at the end of the deck) the picture still shows
+    // every card.
+    if (error.card() > reader.cards_read() && !tools::ends_the_deck(error.message())) throw;
   }
-  return cards;
+  collector.end_walk();
+  if (stopped) {
+    picture.unread = tools::read_unread_cards(reader);
+  } else {
+    // Nothing is warned of past a bad field: the range is all it needs.
+    while (reader.cards_read() < range.to && reader.next_card()) {
+    }
+    picture.whole_deck = reader.cards_read() < range.to;
+  }
+  picture.cards_read = reader.cards_read();
+  return picture;
 }
 
-std::string render_cards_svg(const std::vector<PictureCard>& cards, const std::string& title,
-                             Keypunch keypunch) {
+std::vector<PictureCard> picture_cards(const std::string& deck_text, const std::string& deck,
+                                       Keypunch keypunch, fio::BlankMode blank) {
+  std::istringstream in(deck_text);
+  fio::CardReader reader(in, deck, blank);
+  const int all = std::numeric_limits<int>::max();
+  return picture_cards(reader, keypunch, CardRange{1, all}).cards;
+}
+
+void write_cards_svg(const std::vector<PictureCard>& cards, const std::string& title,
+                     const std::string& count, Keypunch keypunch,
+                     const std::function<void(std::string_view)>& write) {
   using G = CardGeometry;
   const double left = 10;
   const double panel = G::panel_top + G::height + G::panel_gap;
   const double total_height = 30 + panel * static_cast<double>(cards.size());
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.1f}\" height=\"{:.1f}\" "
-      "viewBox=\"0 0 {:.1f} {:.1f}\" font-family=\"monospace\">\n"
-      "<title>{}</title>\n<text x=\"{}\" y=\"20\" font-size=\"12\">{} ({} cards, {} keypunch "
-      "codes)</text>\n",
-      G::width + 2 * left, total_height, G::width + 2 * left, total_height, escape(title), left,
-      escape(title), cards.size(), escape(keypunch_name(keypunch)));
+  write(
+      fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.1f}\" height=\"{:.1f}\" "
+                  "viewBox=\"0 0 {:.1f} {:.1f}\" font-family=\"monospace\">\n"
+                  "<title>{}</title>\n<text x=\"{}\" y=\"20\" font-size=\"12\">{} ({}, {} keypunch "
+                  "codes)</text>\n",
+                  G::width + 2 * left, total_height, G::width + 2 * left, total_height,
+                  escape(title), left, escape(title), escape(count),
+                  escape(keypunch_name(keypunch))));
+  std::string svg;
   auto column_x = [](int column) { return G::first_column_x + G::column_pitch * (column - 1); };
   for (std::size_t index = 0; index < cards.size(); ++index) {
     const PictureCard& card = cards[index];
@@ -181,8 +215,18 @@ std::string render_cards_svg(const std::vector<PictureCard>& cards, const std::s
             G::first_row_y + G::row_pitch * r - G::hole_height / 2, G::hole_width, G::hole_height);
       }
     svg += "</g>\n";
+    write(svg);
+    svg.clear();
   }
-  svg += "</svg>\n";
+  write("</svg>\n");
+}
+
+std::string render_cards_svg(const std::vector<PictureCard>& cards, const std::string& title,
+                             Keypunch keypunch) {
+  std::string svg;
+  write_cards_svg(cards, title,
+                  cards.size() == 1 ? std::string("1 card") : fmt::format("{} cards", cards.size()),
+                  keypunch, [&svg](std::string_view bytes) { svg += bytes; });
   return svg;
 }
 

@@ -8,12 +8,16 @@
 // F field without a punched point has its implied decimal point.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cards/card_media.hpp"
+#include "fortran_io/card_reader.hpp"
 #include "fortran_io/dialect.hpp"
 #include "fortran_io/edit_input.hpp"
+#include "tools/unread_cards.hpp"
 
 namespace solwave::cards {
 
@@ -33,14 +37,42 @@ struct PictureCard {
   std::vector<PictureField> fields;
 };
 
-// The cards of a text deck (as fio::CardReader splits it), punched on the
-// keypunch, with the READ and the fields of each as the program's walk of
-// the deck takes them (blank: as run --blank reads them; a card after a
-// bad field or after the STOP has no fields).
+// Which cards a picture draws: from..to (1-based, inclusive). A browser
+// opens a picture of kMaxCardsDrawn cards (6 MB, each card about 31 KB of
+// SVG) at once; a deck of more is drawn in parts.
+constexpr int kMaxCardsDrawn = 200;
+struct CardRange {
+  int from = 1, to = kMaxCardsDrawn;
+};
+
+// What picture_cards read: the cards drawn, how many cards it read in all,
+// whether it read the deck to its end, and the warnings of the cards never
+// read (unread_cards.hpp), which every command words alike.
+struct DeckPicture {
+  std::vector<PictureCard> cards;
+  int cards_read = 0;
+  bool whole_deck = true;
+  std::vector<tools::UnreadCardWarning> unread;
+};
+
+// The cards of range that the reader reads, punched on the keypunch, with
+// the READ and the fields of each as the program's walk of the deck takes
+// them, in one pass (a card after a bad field or after the STOP has no
+// fields): memory for the cards drawn alone. After the STOP the cards are
+// read up to the first that cannot be decoded (unread_cards.hpp); after a
+// bad field, no further than the range. A card that cannot be decoded before
+// the STOP throws fio::DeckError, as a run stops there.
+DeckPicture picture_cards(fio::CardReader& reader, Keypunch keypunch, CardRange range = {});
+// The same of a text deck (blank: as run --blank reads its fields).
 std::vector<PictureCard> picture_cards(const std::string& deck_text, const std::string& deck,
                                        Keypunch keypunch, fio::BlankMode blank);
 
-// The SVG of the cards; title names the deck.
+// The SVG of the cards, written a card at a time to write; title names the
+// deck, the line under it says which cards of how many are drawn.
+void write_cards_svg(const std::vector<PictureCard>& cards, const std::string& title,
+                     const std::string& count, Keypunch keypunch,
+                     const std::function<void(std::string_view)>& write);
+// The same, whole: title names the deck.
 std::string render_cards_svg(const std::vector<PictureCard>& cards, const std::string& title,
                              Keypunch keypunch);
 
