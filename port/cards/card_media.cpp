@@ -112,14 +112,20 @@ bool looks_like(Format format, std::string_view head, bool at_end) {
       return binary;
     }
     case Format::ebcdic: {
-      // 80 bytes that code page 037 has characters for, some of them above
-      // 0x7f (its digits and capitals are 0xc1 to 0xf9).
-      bool ebcdic = head.size() >= static_cast<std::size_t>(kColumns), high = false;
-      for (std::size_t i = 0; ebcdic && i < static_cast<std::size_t>(kColumns); ++i) {
-        ebcdic = cp037_character(byte(i)).has_value();
+      // 80 bytes, some of them above 0x7f (code page 037's digits and
+      // capitals are 0xc1 to 0xf9), nearly all of them characters of code
+      // page 037: a stray control byte (0x15, EBCDIC's new line) is then
+      // named by the decoder, where text would read 0x40 as '@'. A line of
+      // text has blanks (0x20) and digits (0x30 to 0x39), none of which
+      // code page 037 has characters for.
+      if (head.size() < static_cast<std::size_t>(kColumns)) return false;
+      int characters = 0;
+      bool high = false;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(kColumns); ++i) {
+        characters += cp037_character(byte(i)).has_value();
         high = high || byte(i) >= 0x80;
       }
-      return ebcdic && high;
+      return high && characters >= kColumns - kColumns / 8;
     }
     default: return false;
   }
@@ -182,6 +188,15 @@ void CardDecoder::detect() {
     if (!marked && (c == '\n' || c == '\r')) break;
     at_end = source_->sgetc() == traits_type::eof();
   }
+  // Zeros would be taken for blank column-binary cards: /dev/zero would be
+  // an endless deck of them. No deck of this program begins with a blank
+  // card (its first holds MASS, DX and T0, which a run divides by).
+  if (head_.size() >= kBinaryRecord && head_.find_first_not_of('\0') >= kBinaryRecord)
+    throw fio::DeckError(
+        deck_, 1, 1,
+        "the deck begins with 160 zero bytes: not a card of a deck (as column binary they are a "
+        "blank card, and no deck of this program begins with one: its first card holds MASS, DX "
+        "and T0); --cards column-binary reads them as blank cards");
   format_ = detect_format(head_, at_end, keypunch_);
   if (on_detected_) on_detected_(format_);
 }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "support/command.hpp"
@@ -196,6 +197,52 @@ TEST(CardsCommand, TheOutputIsNeverTheDeckAndABadDeckKeepsAnExistingFile) {
   const CommandOutcome bad = run_shell(kSolwave + " cards show /bin/true -o " + kept);
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(run_shell("cat " + kept).out, "keep\n");
+}
+
+// /dev/zero was taken for an endless deck of blank column-binary cards:
+// cards convert never ended, cards show ran out of memory, run said "JV2 =
+// 0". Zeros at the head are refused at once by --cards auto; asked for as
+// column binary, they stream as cat would, and show draws at most 200.
+TEST(CardsCommand, ZerosAreNoDeckUnlessAskedForAsColumnBinary) {
+  const std::string refusal =
+      "solwave: /dev/zero:1:1: error: the deck begins with 160 zero bytes: not a card of a "
+      "deck (as column binary they are a blank card, and no deck of this program begins with "
+      "one: its first card holds MASS, DX and T0); --cards column-binary reads them as blank "
+      "cards\n";
+  for (const std::string command : {"run", "check -q", "cards show", "cards convert"})
+    EXPECT_TRUE(
+        refused(run_shell("timeout 20 " + kSolwave + " " + command + " /dev/zero"), refusal))
+        << command;
+  const CommandOutcome streamed = run_shell("timeout 20 " + kSolwave +
+                                            " cards convert --cards column-binary /dev/zero | "
+                                            "head -c 8100 | wc -c");
+  EXPECT_EQ(streamed.out, "8100\n");
+  const CommandOutcome shown = run_shell("timeout 20 " + kSolwave +
+                                         " cards show --cards column-binary /dev/zero | grep -c "
+                                         "'<g class=\"card\"'");
+  EXPECT_EQ(shown.out, "200\n");
+}
+
+// An EBCDIC deck with a control byte (0x15, EBCDIC's new line) on its first
+// card was read as text and failed on '@' (0x40, EBCDIC's blank): it is
+// EBCDIC, and the byte is named.
+TEST(CardsCommand, AnEbcdicControlByteIsNamedNotTakenForText) {
+  const std::string media = temporary("control.ebc");
+  convert("--to ebcdic", source_deck("fig06"), media);
+  std::string bytes = read_file(media);
+  bytes[75] = '\x15';
+  {
+    std::ofstream out(media, std::ios::binary);
+    out << bytes;
+  }
+  EXPECT_TRUE(refused(run_shell(kSolwave + " run " + media),
+                      "solwave: " + media +
+                          ": note: read as 80-byte EBCDIC card images (code page 037) (--cards "
+                          "ebcdic)\nsolwave: " +
+                          media +
+                          ":1:76: error: EBCDIC byte 0x15 in column 76 (card code 11-5-9) is no "
+                          "character of a deck: code page 037 has no ASCII character for it\n"));
+  std::filesystem::remove(media);
 }
 
 }  // namespace solwave::test

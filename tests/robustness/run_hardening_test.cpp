@@ -349,11 +349,12 @@ TEST(BoundedCards, DevZeroEndsAtOnceWithAMessage) {
     EXPECT_TRUE(fails_saying(o,
                              "solwave: /dev/zero:1:65537: error: card 1 is longer than 65536 "
                              "columns"));
-    // Taken by --cards auto for what it is, column binary with no hole
-    // punched: blank cards, which end the deck at the program's JV2 = 0.
+    // Zeros are no deck for --cards auto, not an endless one of blank
+    // column-binary cards (tests/cards/cli_test.cpp has the message).
     o = run_shell("prlimit --as=200000000 timeout 20 " + kSolwave + " " + command + " /dev/zero");
-    EXPECT_TRUE(fails_saying(o, "solwave: /dev/zero: note: read as"));
-    EXPECT_NE(o.err.find("JV2 = 0"), std::string::npos) << o.err;
+    EXPECT_TRUE(fails_saying(o,
+                             "solwave: /dev/zero:1:1: error: the deck begins with 160 zero "
+                             "bytes: not a card of a deck"));
   }
   // A long card after good ones is named at its number.
   const std::string deck = dir() + "/long-card.deck";
