@@ -1,8 +1,9 @@
 // The card-media decoders under arbitrary bytes (cards/card_media.hpp):
 // input = an options byte (the medium, auto included, and the keypunch),
 // then the deck. Every card decoded is 80 columns and a line end, written
-// back on its medium and read again it is the same card, and a bad record
-// is a DeckError whose message prints.
+// back on its medium and read again it is the same card, a bad record is a
+// DeckError whose message prints, and check of the medium reports every bad
+// record as a diagnostic at its place (none escapes it, after the STOP too).
 #include <istream>
 #include <sstream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "cards/card_media.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "fuzz/targets/checks.hpp"
+#include "tools/deck_check.hpp"
 
 namespace solwave::fuzz {
 
@@ -54,6 +56,22 @@ int card_media_target(const std::uint8_t* data, std::size_t size) {
     require(error.column() >= 1 && error.column() <= 81,
             "a media error at column " + std::to_string(error.column()));
     require_printable(error.what());
+  }
+  // check on the same medium: a bad record anywhere, after the STOP too, is
+  // a diagnostic at its card, never an exception out of check_deck.
+  std::istringstream again_in(std::string(reinterpret_cast<const char*>(data + 1), size - 1));
+  cards::CardDecoder again(again_in, "fuzz", format, keypunch);
+  std::istream deck(&again);
+  deck.exceptions(std::ios::badbit);
+  std::ostringstream listing, diagnostics;
+  tools::CheckOptions options;
+  options.listing = false;
+  const tools::CheckResult result = tools::check_deck(deck, "fuzz", options, listing, diagnostics);
+  require(result.status() >= 0 && result.status() <= 2, "check's status out of 0..2");
+  std::istringstream lines(diagnostics.str());
+  for (std::string line; std::getline(lines, line);) {
+    require(line.rfind("fuzz:", 0) == 0, "a check diagnostic not at its place: " + line);
+    require_printable(line);
   }
   return 0;
 }

@@ -14,3 +14,7 @@ target_compile_definitions(tools_diff_test PRIVATE SOLWAVE_BINARY="$<TARGET_FILE
 add_solwave_test(tools_cli_test SOURCES tools_cli_test.cpp LIBS solwave_test_command)
 add_dependencies(tools_cli_test solwave)
 target_compile_definitions(tools_cli_test PRIVATE SOLWAVE_BINARY="$<TARGET_FILE:solwave>")
+# Every command on every input of the fuzz corpora: status 0 to 2, no signal.
+add_solwave_test(tools_every_command_test SOURCES every_command_test.cpp LIBS solwave_test_command)
+add_dependencies(tools_every_command_test solwave)
+target_compile_definitions(tools_every_command_test PRIVATE SOLWAVE_BINARY="$<TARGET_FILE:solwave>")
