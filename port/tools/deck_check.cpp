@@ -135,7 +135,10 @@ class DeckCheck : public fio::ReadObserver, private core::DeckVisitor<float> {
   }
 
   void field(const fio::FieldRead& read) override {
-    cards.at(static_cast<std::size_t>(read.where.card - 1)).fields.push_back(read);
+    // Kept for the listing alone: a deck of many velocities (punch checks
+    // every deck it makes) would hold them all.
+    if (options_.listing)
+      cards.at(static_cast<std::size_t>(read.where.card - 1)).fields.push_back(read);
     fields_[read.where.variable] = read.where;
     const fio::FieldLocation& at = read.where;
     const std::string columns =

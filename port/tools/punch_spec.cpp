@@ -32,6 +32,11 @@ std::string at(const std::string& name, const YAML::Mark& mark) {
   return mark.line >= 0 ? fmt::format("{}:{}", name, mark.line + 1) : name;
 }
 
+// The most velocities a spec may give in all: as many as a spec of 1 MiB
+// (read_spec's callers refuse a longer one) holds written out ("0," each), so
+// that only aliases meet the bound; it bounds the deck at 131,072 cards.
+constexpr std::size_t kMaxVelocities = 1u << 19;
+
 class SpecReader {
  public:
   explicit SpecReader(const std::string& name) : name_(name) {}
@@ -115,7 +120,15 @@ class SpecReader {
   std::vector<std::string> list(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence())
       fail(node, fmt::format("{} takes a list of velocities, e.g. [60, 50, 40]", key));
+    // An alias (*name) repeats a list without its text: the velocities are
+    // counted as expanded, before they are copied.
+    velocities_ += node.size();
+    if (velocities_ > kMaxVelocities)
+      fail(node, fmt::format("more than {} velocities in all, counting each alias (*name) as "
+                             "the values it repeats: a spec of 1 MiB written out holds no more",
+                             kMaxVelocities));
     std::vector<std::string> values;
+    values.reserve(node.size());
     for (const auto& item : node) values.push_back(scalar(item, key));
     return values;
   }
@@ -153,6 +166,7 @@ class SpecReader {
   }
 
   const std::string& name_;
+  mutable std::size_t velocities_ = 0;  // in every left and right list so far
 };
 
 // Where each document of a YAML stream starts; nothing else is kept.

@@ -263,6 +263,34 @@ TEST(PunchDeck, ChainedRuns) {
             "run 3: chain velocities reads no new time-step card, but EPS changes from 0. to .1");
 }
 
+// A 61 KB spec of one anchored list of 20,000 velocities and 200 aliases
+// of it made a 20 MB deck at 660 MB of memory; 2000 aliases ran out of
+// memory. The velocities are counted as the aliases expand them.
+TEST(PunchSpec, AliasesAreCountedAsTheyExpand) {
+  std::string values;
+  for (int i = 0; i < 20000; ++i) values += i ? ", 1" : "1";
+  const std::string anchored = "runs:\n  - &r {kmax: 10, iprint: 5, left: [" + values + "]}\n";
+  for (int aliases : {200, 2000}) {
+    std::string spec = anchored;
+    for (int i = 0; i < aliases; ++i) spec += "  - *r\n";
+    try {
+      read_spec(spec, "s.yaml");
+      ADD_FAILURE() << aliases << " aliases were read";
+    } catch (const PunchError& error) {
+      EXPECT_EQ(error.where(), "s.yaml:2");
+      EXPECT_STREQ(error.what(),
+                   "more than 524288 velocities in all, counting each alias (*name) as the "
+                   "values it repeats: a spec of 1 MiB written out holds no more");
+    }
+  }
+  // Within the bound, aliases expand as written out.
+  std::string spec = anchored;
+  for (int i = 0; i < 25; ++i) spec += "  - *r\n";
+  const DeckSpec read = read_spec(spec, "s.yaml");
+  ASSERT_EQ(read.runs.size(), 26u);
+  EXPECT_EQ(read.runs[25].left->size(), 20000u);
+}
+
 TEST(PunchSpec, YamlAndJson) {
   // Figure 4 (decks/fig04.deck): two runs chained by ITEPS = 0.
   const std::string yaml =
