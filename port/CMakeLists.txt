@@ -110,10 +110,10 @@ add_library(solwave_tools
   tools/card_picture.cpp
   tools/deck_check.cpp
   tools/deck_listing.cpp
-  tools/deck_punch.cpp
   tools/printout_diff.cpp
-  tools/punch_deck.cpp
-  tools/punch_spec.cpp
+  tools/punch_cards.cpp
+  tools/punch_values.cpp
+  tools/spec_file.cpp
   tools/unread_cards.cpp
 )
 target_include_directories(solwave_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

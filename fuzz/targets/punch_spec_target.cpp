@@ -14,7 +14,7 @@
 
 #include "fuzz/targets/checks.hpp"
 #include "tools/deck_check.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 
 namespace solwave::fuzz {
 

@@ -10,7 +10,7 @@
 
 #include "cli/choice.hpp"
 #include "fortran_io/card_reader.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 #include "tools/unread_cards.hpp"
 
 namespace solwave::cli {

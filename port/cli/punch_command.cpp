@@ -1,5 +1,5 @@
 // `solwave punch [VALUES] [-o FILE]` or `solwave punch SPEC [-o FILE]`:
-// punches a deck (tools/deck_punch.hpp), checks it as `solwave check`
+// punches a deck (tools/punch.hpp), checks it as `solwave check`
 // would, and writes it only if check finds no error:
 //   0  written, and check finds nothing;
 //   1  written, with check's warnings (e.g. an unstable DT);
@@ -30,7 +30,7 @@
 #include "cli/diagnostics.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "tools/deck_check.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 
 namespace solwave::cli {
 

@@ -22,7 +22,7 @@
 #include "support/engines.hpp"
 #include "support/files.hpp"
 #include "tools/deck_check.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 #include "support/missing_tool.hpp"
 
 namespace solwave::tools {

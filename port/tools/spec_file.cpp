@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "fortran_io/deck_error.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 
 namespace solwave::tools {
 

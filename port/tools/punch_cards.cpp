@@ -12,7 +12,7 @@
 #include <cstdlib>
 
 #include "program/facts.hpp"
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 
 namespace solwave::tools {
 

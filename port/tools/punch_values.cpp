@@ -1,5 +1,5 @@
 // Punching values so that they read back exactly (the deck around them is
-// punch_deck.cpp).
+// punch_cards.cpp).
 //
 // A REAL field is punched as the decimal given, rewritten without changing
 // its value: no '+', no leading zeros, no trailing zeros after the point,
@@ -10,7 +10,7 @@
 // value none of them fits is refused. Every text is read back with the
 // program's own conversion, blanks ignored and blanks as zeros, and must
 // give the same REAL as the decimal given, bit for bit.
-#include "tools/deck_punch.hpp"
+#include "tools/punch.hpp"
 
 #include <fmt/format.h>
 

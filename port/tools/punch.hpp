@@ -3,6 +3,11 @@
 // program's READ gives back exactly the REAL (or INTEGER) that decimal
 // denotes: right-justified, with an explicit decimal point in each F field,
 // no inner blanks, so that it also reads the same with blanks as zeros.
+//
+// One header for its three parts: the spec read from a file (spec_file.cpp),
+// each value punched into its field (punch_values.cpp), and the cards of
+// the deck around the values, chained by the program's IF chain
+// (punch_cards.cpp).
 #pragma once
 
 #include <map>
@@ -17,7 +22,7 @@ namespace solwave::tools {
 // How a run is reached from the one before it, by the program's IF chain
 // after statement 180.
 enum class Chain {
-  automatic,   // the least that the values changed need (see punch_deck)
+  automatic,   // the least that the values changed need (see punch_cards.cpp)
   velocities,  // IV = 0: GO TO 15, new velocity cards, the same time step
   timestep,    // ITEPS = 0: GO TO 9, a new time-step card
   string,      // IEND = 0: GO TO 5, a new string card and a new page
