@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/unread_cards.hpp"
+
 namespace solwave::tools::detail {
 
 namespace {
@@ -101,9 +103,11 @@ std::size_t write_listing(std::ostream& out, const std::string& name, fio::Blank
       if (diagnostics[next].card == card.number) write_diagnostic(out, diagnostics[next]);
     }
   }
-  // An error past the last card: the end of the deck.
+  // Past the last card: the end of the deck, or a card that cannot be decoded.
   if (next < diagnostics.size()) {
-    out << fmt::format("\n{:>5} (end of the deck)\n", diagnostics[next].card);
+    const bool end = ends_the_deck(diagnostics[next].message);
+    out << fmt::format("\n{:>5} ({})\n", diagnostics[next].card,
+                       end ? "end of the deck" : "not a card that can be decoded");
     const int card = diagnostics[next].card;
     for (; next < diagnostics.size() && diagnostics[next].card == card; ++next) {
       ++visits;
