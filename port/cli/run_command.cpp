@@ -33,6 +33,7 @@
 #include "literal/solwave_literal.hpp"
 #include "arith/arithmetic_model.hpp"
 #include "deck/run_deck.hpp"
+#include "core/observer.hpp"
 #include "core/worker_pool.hpp"
 
 namespace solwave::cli {
@@ -65,10 +66,12 @@ void die_quietly_on_closed_pipe() {
 struct Interrupted {};
 
 // Between the engine and the printer and the deck: each record is shown to
-// the blow-up watch, and a caught signal stops the run at a whole record;
+// the blow-up watch, and a caught signal stops the run at a whole record,
+// after the record in hand or, asked by the engine, after the step in hand
+// (so within milliseconds when the printer is given nothing for long);
 // before the deck is read where the read may wait, the printout so far is
 // written out (and the signal may then end the command at once).
-class RunWatch : public fio::RecordObserver, public DeckWaiter {
+class RunWatch : public fio::RecordObserver, public DeckWaiter, public core::StopRequest {
  public:
   RunWatch(const std::string& deck_name, fio::Printer& printer, const OutputFile& output,
            bool may_die_at_once)
@@ -91,6 +94,7 @@ class RunWatch : public fio::RecordObserver, public DeckWaiter {
     if (may_die_at_once_) set_safe_to_die(true);
   }
   void after_read() override { set_safe_to_die(false); }
+  bool requested() const override { return termination_signal() != 0; }
 
  private:
   void after_records() {
@@ -107,13 +111,14 @@ class RunWatch : public fio::RecordObserver, public DeckWaiter {
   bool may_die_at_once_;
 };
 
-void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer& printer) {
+void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer& printer,
+                const core::StopRequest& stop) {
   if (options.engine == Engine::literal) {
     // --arithmetic ieee-single, or a historical machine's REAL (ieee-double
     // is refused for this engine when the command line is parsed).
     if (options.arithmetic.empty() || options.arithmetic == "ieee-single")
-      literal::run(cards, printer);
-    else literal::run(cards, printer, arith::parse_model(options.arithmetic));
+      literal::run(cards, printer, &stop);
+    else literal::run(cards, printer, arith::parse_model(options.arithmetic), &stop);
     return;
   }
   core::DeckOptions deck_options;
@@ -130,6 +135,7 @@ void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer&
   deck_options.format = options.csv ? core::TableFormat::csv : core::TableFormat::printout;
   deck_options.energy = options.energy;
   deck_options.threads = options.threads;
+  deck_options.stop = &stop;
   deck_options.progress = options.progress == RunOptions::Progress::automatic
                               ? isatty(STDERR_FILENO) != 0
                               : options.progress == RunOptions::Progress::on;
@@ -204,9 +210,11 @@ int run_command(const RunOptions& options) {
     printer.set_record_observer(&watch);
     deck->set_waiter(&watch);
     try {
-      run_engine(options, cards, printer);
+      run_engine(options, cards, printer, watch);
       stopped = true;
     } catch (const Interrupted&) {
+      interrupted = true;
+    } catch (const core::RunStopped&) {
       interrupted = true;
     } catch (const fio::DeckError& error) {
       deck_message = explain_card_error(error);

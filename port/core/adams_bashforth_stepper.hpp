@@ -41,11 +41,13 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "core/execution.hpp"
 #include "core/loops.hpp"
+#include "core/observer.hpp"
 #include "core/string_state.hpp"
 
 namespace solwave::core {
@@ -53,10 +55,15 @@ namespace solwave::core {
 template <class Real, class Execution = ParallelExecution>
 class AdamsBashforthStepper {
  public:
-  explicit AdamsBashforthStepper(Real timestep, Execution execution = Execution())
+  // stop: asked between blocks of particles where a step is slow (a REAL
+  // that is not the processor's); a step it cuts short is left half done,
+  // for the driver to throw away (simulate.cpp).
+  explicit AdamsBashforthStepper(Real timestep, Execution execution = Execution(),
+                                 const StopRequest* stop = nullptr)
       : timestep_(timestep),
         half_timestep_(timestep / Real(2.0)),  // DT2=DT/2.0
-        execution_(std::move(execution)) {}
+        execution_(std::move(execution)),
+        stop_(std::is_floating_point_v<Real> ? nullptr : stop) {}
 
   template <class Model>
   void do_step(Model& model, StringState<Real>& state) {
@@ -129,10 +136,12 @@ class AdamsBashforthStepper {
     if (pull_buffer_.size() < buffers * kBufferStride) pull_buffer_.resize(buffers * kBufferStride);
     Real* const pull_buffers = pull_buffer_.data();
     const Real dt = timestep_, dt2 = half_timestep_;
+    const StopRequest* stop = stop_;
     execution_.template run<vectorise>(
         first, last, [&](std::size_t part, std::size_t lo, std::size_t hi) {
+          // The request is asked on the calling thread, which runs part 0.
           step_particles<vectorise>(dynamics, arrays, pull_buffers + part * kBufferStride, lo, hi,
-                                    dt, dt2);
+                                    dt, dt2, part == 0 ? stop : nullptr);
         });
     std::swap(state.position, next_position_);
   }
@@ -142,14 +151,17 @@ class AdamsBashforthStepper {
   // heap, not the stack, on purpose: then the compiler cannot prove that the
   // loops' stores miss it, and does not carry y[s+1] (or pull[i+1]) over to
   // the next iteration as y[s] (pull[i]), a loop-carried value that would
-  // keep GCC -O3 from vectorising the loops.
+  // keep GCC -O3 from vectorising the loops. With stop, returns early,
+  // the step half done, once it is requested.
   template <bool vectorise, class Dynamics>
   static void step_particles(const Dynamics& model, const Arrays& arrays, Real* pulls,
-                             std::size_t lo, std::size_t hi, Real dt, Real dt2) {
+                             std::size_t lo, std::size_t hi, Real dt, Real dt2,
+                             const StopRequest* stop) {
     const Dynamics dynamics = model;  // by value: its constants stay in registers
     const Real* y = arrays.y;
     const Real* v = arrays.v;
     for (std::size_t begin = lo; begin < hi; begin += kBlock) {
+      if (stop && stop->requested()) return;
       const std::size_t end = std::min(begin + kBlock, hi);
       // The pulls of segments begin-1 .. end-1, the block's particles' two
       // sides: statements 50, 100 or 120, and the terms of 140.
@@ -186,6 +198,7 @@ class AdamsBashforthStepper {
   Real timestep_;
   Real half_timestep_;
   Execution execution_;
+  const StopRequest* stop_;          // only for a REAL that is not the processor's
   std::vector<Real> acceleration_;   // plain_step: a_{i,k}; its ends stay zero
   std::vector<Real> next_position_;  // fused_step: y_{i,k+1}
   std::vector<Real> pull_buffer_;    // fused_step: each part's block of pulls

@@ -31,4 +31,21 @@ class ProgressObserver {
   virtual void end_run() = 0;
 };
 
+// The caller's wish to stop a run before its end (the command's termination
+// signal). The driver asks after every step, and the stepper between blocks
+// of particles where a step is slow (a historical machine's REAL, whose every
+// operation is exact arithmetic cut to the machine's digits), so that a run
+// stops within milliseconds of the request whatever its N, its arithmetic
+// and its IPRINT. Asked on the calling thread only.
+class StopRequest {
+ public:
+  virtual ~StopRequest() = default;
+  virtual bool requested() const = 0;
+};
+
+// Thrown by the driver (and the literal engine) when the StopRequest says
+// so, after the step in hand: nothing is observed after it, so what was
+// printed ends with a whole record.
+struct RunStopped {};
+
 }  // namespace solwave::core

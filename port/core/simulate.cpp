@@ -21,7 +21,7 @@ void notify(const std::vector<Observer<Real>*>& observers, const RunSetup<Real>&
 
 template <class Real>
 StringState<Real> simulate(const RunSetup<Real>& run, const std::vector<Observer<Real>*>& observers,
-                           ProgressObserver* progress, int threads) {
+                           ProgressObserver* progress, int threads, const StopRequest* stop) {
   StringState<Real> state = initial_state(run);
   for (Observer<Real>* observer : observers) observer->begin_run(run);
   notify(observers, run, state);  // TIMESTEP 0
@@ -34,9 +34,13 @@ StringState<Real> simulate(const RunSetup<Real>& run, const std::vector<Observer
   if (std::min(threads, useful) > 1) pool.emplace(std::min(threads, useful));
   with_tension(run, [&](auto tension) {
     StringModel<Real, decltype(tension)> model(run.string, tension);
-    AdamsBashforthStepper<Real> stepper(run.timestep, ParallelExecution(pool ? &*pool : nullptr));
+    AdamsBashforthStepper<Real> stepper(run.timestep, ParallelExecution(pool ? &*pool : nullptr),
+                                        stop);
     do {  // statements 39 to 180
       stepper.do_step(model, state);
+      // Before the state is observed: a step the stepper cut short for the
+      // request is never printed.
+      if (stop && stop->requested()) throw RunStopped();
       if (state.timestep % run.print_interval == 0) notify(observers, run, state);
       if (progress) progress->timestep(state.timestep);
     } while (state.timestep < run.timesteps);
@@ -46,13 +50,13 @@ StringState<Real> simulate(const RunSetup<Real>& run, const std::vector<Observer
 }
 
 template StringState<float> simulate(const RunSetup<float>&, const std::vector<Observer<float>*>&,
-                                     ProgressObserver*, int);
+                                     ProgressObserver*, int, const StopRequest*);
 template StringState<double> simulate(const RunSetup<double>&,
-                                      const std::vector<Observer<double>*>&, ProgressObserver*,
-                                      int);
+                                      const std::vector<Observer<double>*>&, ProgressObserver*, int,
+                                      const StopRequest*);
 // A historical machine's REAL (arith/): the run_deck's --arithmetic.
 template StringState<arith::HistoricalFloat> simulate(
     const RunSetup<arith::HistoricalFloat>&, const std::vector<Observer<arith::HistoricalFloat>*>&,
-    ProgressObserver*, int);
+    ProgressObserver*, int, const StopRequest*);
 
 }  // namespace solwave::core

@@ -22,15 +22,17 @@ class PrintIntervalZero : public std::domain_error {
 // Returns the state at the end of the run (t_k, k = max(KMAX, 1)). With
 // threads > 1 a long string is stepped on that many threads, to the same
 // numbers (execution.hpp); a short one on one thread whatever threads says.
+// With stop, throws RunStopped once stop->requested() (observer.hpp).
 template <class Real>
 StringState<Real> simulate(const RunSetup<Real>& run, const std::vector<Observer<Real>*>& observers,
-                           ProgressObserver* progress = nullptr, int threads = 1);
+                           ProgressObserver* progress = nullptr, int threads = 1,
+                           const StopRequest* stop = nullptr);
 
 extern template StringState<float> simulate(const RunSetup<float>&,
                                             const std::vector<Observer<float>*>&, ProgressObserver*,
-                                            int);
+                                            int, const StopRequest*);
 extern template StringState<double> simulate(const RunSetup<double>&,
                                              const std::vector<Observer<double>*>&,
-                                             ProgressObserver*, int);
+                                             ProgressObserver*, int, const StopRequest*);
 
 }  // namespace solwave::core

@@ -31,7 +31,8 @@ class DeckRunner : private DeckVisitor<Real> {
         warnings_(warnings),
         progress_(warnings, options.progress),
         progress_enabled_(options.progress),
-        threads_(options.threads) {
+        threads_(options.threads),
+        stop_(options.stop) {
     if (options.format == TableFormat::printout) {
       printout_ = std::make_unique<PrintoutWriter<Real>>(printer);
       observers_.push_back(printout_.get());
@@ -108,7 +109,7 @@ class DeckRunner : private DeckVisitor<Real> {
 
   void run_one(const RunSetup<Real>& run, const TimestepCard<Real>& timestep) {
     try {
-      simulate(run, observers_, progress_enabled_ ? &progress_ : nullptr, threads_);
+      simulate(run, observers_, progress_enabled_ ? &progress_ : nullptr, threads_, stop_);
     } catch (const PrintIntervalZero&) {
       fail(timestep.print_interval_field, print_interval_zero_message());
     }
@@ -119,6 +120,7 @@ class DeckRunner : private DeckVisitor<Real> {
   ProgressMeter progress_;
   bool progress_enabled_;
   int threads_;
+  const StopRequest* stop_;
   std::unique_ptr<PrintoutWriter<Real>> printout_;
   std::unique_ptr<CsvTable<Real>> csv_;
   std::unique_ptr<EnergyLine<Real>> energy_;

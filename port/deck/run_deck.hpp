@@ -26,6 +26,9 @@ struct DeckOptions {
   // One more observer of every single-precision run, after the table's:
   // plot and analyze take the exact values from it as the run goes.
   Observer<float>* observer = nullptr;
+  // Asked after every step of every run (core/observer.hpp): the command's
+  // termination signal. run_deck then throws core::RunStopped.
+  const StopRequest* stop = nullptr;
 };
 
 // Runs every run of the deck, in order, until the program's STOP. Bad cards

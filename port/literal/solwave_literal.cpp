@@ -12,6 +12,8 @@
 // Departures (listed in legacy/RECONSTRUCTION.md): where the program would
 // take a subscript outside DIMENSION 510 or divide by zero in MOD, a guard
 // stops the run with a DeckError that names the card field responsible.
+// Beside the program, not in it: after each step the caller's stop request
+// is asked (a termination signal), before the next step begins.
 
 #include "literal/solwave_literal.hpp"
 
@@ -51,7 +53,7 @@ std::string element(const char* array, int i, int j) {
 }
 
 template <class REAL>
-void run_program(fio::CardReader& cards, fio::Printer& printer) {
+void run_program(fio::CardReader& cards, fio::Printer& printer, const core::StopRequest* stop) {
   using std::abs;
   using std::sqrt;
   using ReadStatement = typename Statements<REAL>::Read;
@@ -254,6 +256,7 @@ L170:
     p.end();
   }
 L180:
+  if (stop && stop->requested()) throw core::RunStopped();  // not the program's
   if (K < KMAX) goto L39;
   if (IV == 0) goto L15;
   if (ITEPS == 0) goto L9;
@@ -263,11 +266,14 @@ L180:
 
 }  // namespace
 
-void run(fio::CardReader& cards, fio::Printer& printer) { run_program<float>(cards, printer); }
+void run(fio::CardReader& cards, fio::Printer& printer, const core::StopRequest* stop) {
+  run_program<float>(cards, printer, stop);
+}
 
-void run(fio::CardReader& cards, fio::Printer& printer, const arith::ArithmeticModel& machine) {
+void run(fio::CardReader& cards, fio::Printer& printer, const arith::ArithmeticModel& machine,
+         const core::StopRequest* stop) {
   const arith::ModelScope scope(machine);
-  run_program<arith::HistoricalFloat>(cards, printer);
+  run_program<arith::HistoricalFloat>(cards, printer, stop);
 }
 
 }  // namespace solwave::literal

@@ -37,16 +37,18 @@ void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-// Section 3's string, N = 510 unless told, DT as given, a table every step.
-std::string long_deck(const char* dt, int steps, int particles = 510) {
+// Section 3's string, N = 510 unless told, DT as given, a table every step
+// unless told.
+std::string long_deck(const char* dt, int steps, int particles = 510, int print_interval = 1) {
   char text[512];
   std::snprintf(text, sizeof text,
                 "%10s%10s%10s%10s%10s\n%5d%5d%5d\n%10s%10s%5d%5d%5d\n%5d%5d%5d\n"
                 "%5s%5s%5s%5s%5s%5s\n%5s%5s%5s%5s%5s%5s\n",
-                ".01", "0.", "0.", ".02", "10.", particles, 1, 1, dt, ".02", 1, steps, 1, 1, 7, 95,
-                "60.", "50.", "40.", "30.", "20.", "10.", "10.", "20.", "30.", "40.", "50.", "60.");
+                ".01", "0.", "0.", ".02", "10.", particles, 1, 1, dt, ".02", 1, steps,
+                print_interval, 1, 7, 95, "60.", "50.", "40.", "30.", "20.", "10.", "10.", "20.",
+                "30.", "40.", "50.", "60.");
   const std::string path = dir() + "/long-" + std::to_string(particles) + "-" + dt + "-" +
-                           std::to_string(steps) + ".deck";
+                           std::to_string(steps) + "-" + std::to_string(print_interval) + ".deck";
   write_file(path, text);
   return path;
 }
@@ -158,6 +160,50 @@ TEST(PrintSinks, ASignalMidRunLeavesWholeRecords) { expect_a_signal_leaves_whole
 
 TEST(PrintSinks, ASignalMidRunIntoAFifoLeavesWholeRecords) {
   expect_a_signal_leaves_whole_records(true);
+}
+
+// A signal while the run prints nothing for long (IPRINT = KMAX = 99999:
+// TIMESTEP 0, then steps for minutes or hours) ends it within
+// milliseconds, not at the next record: the engine asks after every step
+// (the core, in the 1108's arithmetic, also between blocks of particles of
+// a step, about 60 ms at N = 99999 on a quiet machine). The printout
+// holds what was printed, whole: the header and TIMESTEP 0. Each case's
+// time from the signal to the end is printed (on a loaded machine it is
+// more than the 100 ms it takes on a quiet one, so the test bounds it
+// loosely: a run that waited for its next record would take minutes).
+TEST(PrintSinks, ASignalStopsARunThatPrintsNothingForLong) {
+  struct Case {
+    const char* options;
+    int particles;
+  };
+  for (const Case& c : {Case{"", 99999}, Case{"--arithmetic univac1108", 99999},
+                        Case{"--engine literal --arithmetic univac1108", 510}}) {
+    SCOPED_TRACE(c.options);
+    const std::string deck = long_deck(".0001", 99999, c.particles, 99999);
+    const std::string out = dir() + "/quiet.lst";
+    std::filesystem::remove(out);
+    // The status and the milliseconds from the signal to the end; a run
+    // still going after 20 s is killed (status 137).
+    const CommandOutcome o = run_shell(
+        "(" + kSolwave + " run " + c.options + " -o " + out + " " + deck +
+        " & pid=$!; sleep 1; t0=$(date +%s%N); kill -TERM $pid; "
+        "(sleep 20; kill -KILL $pid) >/dev/null 2>&1 & dog=$!; wait $pid; s=$?; "
+        "t1=$(date +%s%N); kill $dog 2>/dev/null; echo \"$s $(( (t1 - t0) / 1000000 ))\")");
+    int status = 0, milliseconds = 0;
+    ASSERT_EQ(std::sscanf(o.out.c_str(), "%d %d", &status, &milliseconds), 2) << o.out;
+    std::printf("%s N = %d: stopped %d ms after the signal\n", c.options, c.particles,
+                milliseconds);
+    EXPECT_EQ(status, 143) << o.err;
+    EXPECT_LT(milliseconds, 5000);
+    const std::string cut = read_file(out);
+    ASSERT_FALSE(cut.empty());
+    EXPECT_EQ(cut.back(), '\n');
+    EXPECT_NE(cut.find(" TIMESTEP=     0\n"), std::string::npos);
+    EXPECT_EQ(cut.find(" TIMESTEP=", cut.find(" TIMESTEP=     0\n") + 1), std::string::npos);
+    // The records of TIMESTEP 0: N values, ten a record.
+    EXPECT_EQ(cut.substr(cut.find(" TIMESTEP=     0\n") + 17).size(),
+              static_cast<std::size_t>(c.particles * 10 + (c.particles + 9) / 10));
+  }
 }
 
 }  // namespace
