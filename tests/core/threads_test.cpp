@@ -23,6 +23,7 @@
 #include "core/string_model.hpp"
 #include "core/tension.hpp"
 #include "core/worker_pool.hpp"
+#include "support/required_isa.hpp"
 
 namespace solwave::core {
 namespace {
@@ -121,23 +122,28 @@ long expect_fused_is_plain(const RunSetup<Real>& run, Tension tension) {
   return nans(fused);
 }
 
-// Runs body once for each copy of the vectorised loops this processor
-// runs (loops.hpp), the loops limited to it, and lifts the limit after.
-template <class Body>
-void for_each_vector_isa(Body body) {
-  for (VectorIsa isa : {VectorIsa::sse2, VectorIsa::avx2, VectorIsa::avx512}) {
-    if (static_cast<int>(isa) > static_cast<int>(widest_vector_isa())) break;
-    limit_vector_isa(isa);
-    ASSERT_EQ(vector_isa(), isa);
-    SCOPED_TRACE(vector_isa_name(isa));
-    body();
+// The tests of each copy of the vectorised loops (loops.hpp): the loops
+// limited to it, the limit lifted after; a copy the processor lacks is
+// skipped, saying so (a failure where SOLWAVE_REQUIRE_ISA names it).
+class VectorCopy : public ::testing::TestWithParam<VectorIsa> {
+ protected:
+  void SetUp() override {
+    SOLWAVE_SKIP_WITHOUT_ISA(vector_isa_name(GetParam()),
+                             static_cast<int>(GetParam()) <= static_cast<int>(widest_vector_isa()));
+    limit_vector_isa(GetParam());
+    ASSERT_EQ(vector_isa(), GetParam());
   }
-  limit_vector_isa(VectorIsa::avx512);
-  EXPECT_EQ(vector_isa(), widest_vector_isa());
-}
+  void TearDown() override { limit_vector_isa(VectorIsa::avx512); }
+};
 
-TEST(FusedStep, IsThePlainStepBitForBit) {
-  for_each_vector_isa([] {
+INSTANTIATE_TEST_SUITE_P(FusedStep, VectorCopy,
+                         ::testing::Values(VectorIsa::sse2, VectorIsa::avx2, VectorIsa::avx512),
+                         [](const ::testing::TestParamInfo<VectorIsa>& info) {
+                           return std::string(vector_isa_name(info.param));
+                         });
+
+TEST_P(VectorCopy, IsThePlainStepBitForBit) {
+  {
     // Stable runs, and runs that blow up to Inf and NaN (dt too long).
     for (double dt : {0.0005, 0.004}) {
       const bool to_nan = dt > 0.001;
@@ -153,13 +159,13 @@ TEST(FusedStep, IsThePlainStepBitForBit) {
       expect_fused_is_plain(long_run<double>(1501, 2, 0.1, dt, 300),
                             SlopeTension<double>(10.0, 0.1, 0.02));
     }
-  });
+  }
 }
 
-TEST(FusedStep, ShortStringsAndTheEdgesOfBlocks) {
+TEST_P(VectorCopy, ShortStringsAndTheEdgesOfBlocks) {
   // 512 free particles make one block of the fused loop; 513 two. Lengths
   // that leave every remainder of a vector of 4, 8 and 16 floats.
-  for_each_vector_isa([] {
+  {
     for (int n : {14, 17, 18, 19, 20, 21, 22,  23,  24,  25,   26,   27,
                   28, 29, 30, 31, 32, 33, 513, 514, 515, 1025, 1026, 1027})
       expect_fused_is_plain(long_run<float>(n, 1, 0.02f, 0.001f, 20),
@@ -167,7 +173,7 @@ TEST(FusedStep, ShortStringsAndTheEdgesOfBlocks) {
     for (int n : {14, 15, 16, 17, 18, 19, 20, 21, 22})
       expect_fused_is_plain(long_run<double>(n, 1, 0.02, 0.001, 20),
                             LengthTension<double>(10.0, 0.02, 0.02));
-  });
+  }
   for (int n : {0, 1, 2, 3}) {  // at most one free particle
     core::RunSetup<float> run = long_run<float>(14, 1, 0.02f, 0.001f, 3);
     run.particles = n;

@@ -21,6 +21,7 @@
 #include "fortran_io/edit_output.hpp"
 #include "fortran_io/format.hpp"
 #include "fortran_io/printer.hpp"
+#include "support/required_isa.hpp"
 #include "tables.hpp"
 
 namespace solwave::fio {
@@ -261,16 +262,8 @@ void check_fields(const std::vector<float>& values, Dialect dialect, detail::Fie
   }
 }
 
-TEST(FixedRecord, FieldsAtOnceMatchGeneralPath) {
-  // Every path this processor has; say which, as a path it lacks is not
-  // checked here (the exhaustive check names the ones it ran).
-  std::vector<detail::FieldPath> paths;
-  for (detail::FieldPath path :
-       {detail::FieldPath::scalar, detail::FieldPath::avx2, detail::FieldPath::avx512})
-    if (detail::field_path_available(path)) paths.push_back(path);
-  std::printf("write_f10_5_fields: scalar%s%s\n",
-              detail::field_path_available(detail::FieldPath::avx2) ? ", AVX2" : "",
-              detail::field_path_available(detail::FieldPath::avx512) ? ", AVX-512" : "");
+// write_f10_5_fields by one path, against the general path.
+void check_fields_by(detail::FieldPath path) {
   std::mt19937 random(8);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   std::vector<float> table, bits, mixed;
@@ -284,14 +277,28 @@ TEST(FixedRecord, FieldsAtOnceMatchGeneralPath) {
   mixed = table;
   for (std::size_t i = 0; i < mixed.size(); i += 1 + random() % 23)
     mixed[i] = edges[random() % edges.size()];
-  for (detail::FieldPath path : paths) {
-    for (Dialect dialect : kDialects) {
-      check_fields(edges, dialect, path);
-      check_fields(table, dialect, path);
-      check_fields(bits, dialect, path);
-      check_fields(mixed, dialect, path);
-    }
+  for (Dialect dialect : kDialects) {
+    check_fields(edges, dialect, path);
+    check_fields(table, dialect, path);
+    check_fields(bits, dialect, path);
+    check_fields(mixed, dialect, path);
   }
+}
+
+// Each path is its own test: one the processor lacks is skipped, saying so
+// (a failure where SOLWAVE_REQUIRE_ISA names it).
+TEST(FixedRecord, FieldsAtOnceMatchGeneralPathScalar) {
+  check_fields_by(detail::FieldPath::scalar);
+}
+
+TEST(FixedRecord, FieldsAtOnceMatchGeneralPathAvx2) {
+  SOLWAVE_SKIP_WITHOUT_ISA("avx2", detail::field_path_available(detail::FieldPath::avx2));
+  check_fields_by(detail::FieldPath::avx2);
+}
+
+TEST(FixedRecord, FieldsAtOnceMatchGeneralPathAvx512) {
+  SOLWAVE_SKIP_WITHOUT_ISA("avx512", detail::field_path_available(detail::FieldPath::avx512));
+  check_fields_by(detail::FieldPath::avx512);
 }
 
 // Keeps what the printer's observer is told.

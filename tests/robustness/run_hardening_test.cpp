@@ -495,11 +495,14 @@ TEST(RunOptions, ThreadsAreCappedAtTheProcessors) {
   EXPECT_TRUE(std::regex_match(o.err, std::regex("solwave: run: note: --threads 1000: [0-9]+ "
                                                  "processors? to run on; using [0-9]+\n")))
       << o.err;
-  // One processor for it: the note says 1.
-  if (std::system("taskset --version >/dev/null 2>&1") == 0) {
-    const CommandOutcome one = run_shell("taskset -c 0 " + kSolwave + " run --threads 2 " + kFig01);
-    EXPECT_EQ(one.err, "solwave: run: note: --threads 2: 1 processor to run on; using 1\n");
-  }
+}
+
+// One processor for it (taskset): the note says 1.
+TEST(RunOptions, ThreadsAreCappedAtTheProcessorsTasksetAllows) {
+  if (std::system("taskset --version >/dev/null 2>&1") != 0)
+    SOLWAVE_SKIP_WITHOUT_TOOL("taskset (util-linux) is not installed");
+  const CommandOutcome one = run_shell("taskset -c 0 " + kSolwave + " run --threads 2 " + kFig01);
+  EXPECT_EQ(one.err, "solwave: run: note: --threads 2: 1 processor to run on; using 1\n");
 }
 
 }  // namespace
