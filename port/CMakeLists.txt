@@ -24,6 +24,10 @@ target_link_libraries(solwave_fio PUBLIC solwave_program fmt::fmt Threads::Threa
 # The line-for-line translation of legacy/solwave.f: the reference engine.
 add_library(solwave_literal literal/solwave_literal.cpp)
 target_link_libraries(solwave_literal PUBLIC solwave_fio solwave_arith)
+# The observers' types it shows its state in (core/observer.hpp) come with
+# the core's headers, whose loops are marked omp simd; none is instantiated
+# here, and the flag only keeps GCC from warning of the pragma.
+target_compile_options(solwave_literal PRIVATE -fopenmp-simd)
 
 # ---------------------------------------------------------------------------
 # Historical machines' floating point (port/arith/): the Univac 1108's and
@@ -67,6 +71,7 @@ target_compile_options(solwave_core PUBLIC -fopenmp-simd -fno-tree-vectorize -fn
 # each run simulated by the core, and what it prints (the printout, a CSV
 # table, the energy lines, progress). run_deck() is what `solwave run` calls.
 add_library(solwave_deck
+  deck/blowup_watch.cpp
   deck/csv_table.cpp
   deck/deck_cards.cpp
   deck/deck_walk.cpp

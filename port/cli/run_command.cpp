@@ -19,7 +19,6 @@
 #include <fmt/format.h>
 
 #include "cli/card_media_options.hpp"
-#include "cli/blowup_watch.hpp"
 #include "cli/choice.hpp"
 #include "cli/commands.hpp"
 #include "cli/deck_input.hpp"
@@ -32,6 +31,7 @@
 #include "fortran_io/printer.hpp"
 #include "literal/solwave_literal.hpp"
 #include "arith/arithmetic_model.hpp"
+#include "deck/blowup_watch.hpp"
 #include "deck/run_deck.hpp"
 #include "core/observer.hpp"
 #include "core/worker_pool.hpp"
@@ -65,28 +65,24 @@ void die_quietly_on_closed_pipe() {
 // A termination signal was caught: the run stops after the record in hand.
 struct Interrupted {};
 
-// Between the engine and the printer and the deck: each record is shown to
-// the blow-up watch, and a caught signal stops the run at a whole record,
-// after the record in hand or, asked by the engine, after the step in hand
-// (so within milliseconds when the printer is given nothing for long);
-// before the deck is read where the read may wait, the printout so far is
-// written out (and the signal may then end the command at once).
-class RunWatch : public fio::RecordObserver, public DeckWaiter, public core::StopRequest {
+// Between the engine and the printer and the deck: a caught signal stops
+// the run at a whole record, after the block of records the printer has
+// just passed on or, asked by the engine, after the step in hand (so
+// within milliseconds when the printer is given nothing for long); before
+// the deck is read where the read may wait, the printout so far is written
+// out (and the signal may then end the command at once).
+class RunWatch : public DeckWaiter, public core::StopRequest {
  public:
-  RunWatch(const std::string& deck_name, fio::Printer& printer, const OutputFile& output,
-           bool may_die_at_once)
-      : blowups_(deck_name),
-        printer_(printer),
-        output_(output),
-        may_die_at_once_(may_die_at_once) {}
+  RunWatch(fio::Printer& printer, const OutputFile& output, bool may_die_at_once)
+      : printer_(printer), output_(output), may_die_at_once_(may_die_at_once) {}
 
-  void record(std::string_view record, fio::RecordContent content) override {
-    blowups_.record(record, content);
-    after_records();
-  }
-  void records(std::string_view text, std::size_t count, std::uint64_t not_numbers) override {
-    blowups_.records(text, count, not_numbers);
-    after_records();
+  // The printer's per-block callback.
+  void after_block() {
+    if (termination_signal()) throw Interrupted{};
+    // A write that failed (a full disk) ends the run here, not at its end.
+    if (output_.error())
+      throw fio::OutputError(
+          fmt::format("cannot write the printout: {}", std::strerror(output_.error())));
   }
   void before_read() override {
     printer_.flush();
@@ -97,15 +93,6 @@ class RunWatch : public fio::RecordObserver, public DeckWaiter, public core::Sto
   bool requested() const override { return termination_signal() != 0; }
 
  private:
-  void after_records() {
-    if (termination_signal()) throw Interrupted{};
-    // A write that failed (a full disk) ends the run here, not at its end.
-    if (output_.error())
-      throw fio::OutputError(
-          fmt::format("cannot write the printout: {}", std::strerror(output_.error())));
-  }
-
-  BlowupWatch blowups_;
   fio::Printer& printer_;
   const OutputFile& output_;
   bool may_die_at_once_;
@@ -115,10 +102,19 @@ void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer&
                 const core::StopRequest& stop) {
   if (options.engine == Engine::literal) {
     // --arithmetic ieee-single, or a historical machine's REAL (ieee-double
-    // is refused for this engine when the command line is parsed).
-    if (options.arithmetic.empty() || options.arithmetic == "ieee-single")
-      literal::run(cards, printer, &stop);
-    else literal::run(cards, printer, arith::parse_model(options.arithmetic), &stop);
+    // is refused for this engine when the command line is parsed). The
+    // blow-up watch is the core's (deck/blowup_watch.hpp), shown the same
+    // states.
+    if (options.arithmetic.empty() || options.arithmetic == "ieee-single") {
+      core::BlowupWatch<float> blowups(cards.deck_name(), options.dialect, false,
+                                       diagnostic_stream());
+      literal::run(cards, printer, literal::RunHooks<float>{{&blowups}, &stop});
+    } else {
+      core::BlowupWatch<arith::HistoricalFloat> blowups(cards.deck_name(), options.dialect, false,
+                                                        diagnostic_stream());
+      literal::run(cards, printer, arith::parse_model(options.arithmetic),
+                   literal::RunHooks<arith::HistoricalFloat>{{&blowups}, &stop});
+    }
     return;
   }
   core::DeckOptions deck_options;
@@ -136,6 +132,7 @@ void run_engine(const RunOptions& options, fio::CardReader& cards, fio::Printer&
   deck_options.energy = options.energy;
   deck_options.threads = options.threads;
   deck_options.stop = &stop;
+  deck_options.blowup_warnings = true;
   deck_options.progress = options.progress == RunOptions::Progress::automatic
                               ? isatty(STDERR_FILENO) != 0
                               : options.progress == RunOptions::Progress::on;
@@ -206,8 +203,8 @@ int run_command(const RunOptions& options) {
                          !output->device() && core::WorkerPool::hardware_threads() > 1);
     // Under --carriage asa the last line's end waits for the next record, so
     // a signal while the deck is read still goes by the flag.
-    RunWatch watch(deck->name(), printer, *output, !options.carriage_asa);
-    printer.set_record_observer(&watch);
+    RunWatch watch(printer, *output, !options.carriage_asa);
+    printer.set_block_callback([&watch] { watch.after_block(); });
     deck->set_waiter(&watch);
     try {
       run_engine(options, cards, printer, watch);
@@ -224,14 +221,14 @@ int run_command(const RunOptions& options) {
                       cards.cards_read() + 1, cards.cards_read() + 1, error.what());
     } catch (const fio::OutputError& error) {
       deck->set_waiter(nullptr);
-      printer.set_record_observer(nullptr);
+      printer.set_block_callback(nullptr);
       return fail(out_name, error.what());
     } catch (const std::bad_alloc&) {
       deck_message = deck->name() + ":" + std::to_string(cards.cards_read()) +
                      ":1: error: out of memory running the deck";
     } catch (const std::exception& error) {
       deck->set_waiter(nullptr);
-      printer.set_record_observer(nullptr);
+      printer.set_block_callback(nullptr);
       try {
         printer.flush();
       } catch (const fio::OutputError&) {
@@ -241,7 +238,7 @@ int run_command(const RunOptions& options) {
       return kInternalError;
     }
     deck->set_waiter(nullptr);
-    printer.set_record_observer(nullptr);
+    printer.set_block_callback(nullptr);
     // Everything printed before the bad card is written out, then the message.
     try {
       printer.flush();

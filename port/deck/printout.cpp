@@ -9,14 +9,9 @@ namespace solwave::core {
 
 namespace {
 
-// An item of an Fw.d field: a REAL as it is; a historical machine's value
-// rounded to the d decimals by its F output conversion first
-// (arith/decimal_conversion.hpp), which Fw.d then prints digit for digit.
 template <class Real>
 void put_real(fio::PrintStatement& statement, Real value, int d) {
-  if constexpr (arith::is_historical_v<Real>)
-    statement.put(arith::round_for_output(value.value(), d, arith::current_model().output));
-  else statement.put(value);
+  statement.put(printed_item(value, d));
 }
 
 }  // namespace
@@ -69,7 +64,7 @@ void PrintoutWriter<Real>::observe(const RunSetup<Real>& /*run*/, const StringSt
   // rounded by its own conversion first, item by item.
   if constexpr (arith::is_historical_v<Real>) {
     fio::PrintStatement positions(printer_, positions_);
-    for (Real y : state.position) put_real(positions, y, 5);  // F10.5
+    for (Real y : state.position) put_real(positions, y, kPositionField.digits);
     positions.end();
   } else {
     fio::print_10f10_5(printer_, state.position);

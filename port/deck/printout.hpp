@@ -5,11 +5,30 @@
 // starts a page with PRINT 2000.
 #pragma once
 
+#include "arith/decimal_conversion.hpp"
+#include "arith/historical_float.hpp"
 #include "core/observer.hpp"
 #include "fortran_io/format.hpp"
 #include "fortran_io/printer.hpp"
 
 namespace solwave::core {
+
+// FORMAT 2003, (10F10.5): F10.5 for each Y(I) of the table.
+struct FieldEdit {
+  int width, digits;
+};
+inline constexpr FieldEdit kPositionField{10, 5};
+
+// The item an Fw.d field of the printout edits for a value of the run's
+// REAL: the value; a historical machine's value rounded to the d decimals
+// by its F output conversion first (arith/decimal_conversion.hpp), which
+// Fw.d then prints digit for digit.
+template <class Real>
+auto printed_item(Real value, int d) {
+  if constexpr (arith::is_historical_v<Real>)
+    return arith::round_for_output(value.value(), d, arith::current_model().output);
+  else return value;
+}
 
 template <class Real>
 class PrintoutWriter : public Observer<Real> {

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "deck/blowup_watch.hpp"
 #include "deck/csv_table.hpp"
 #include "deck/deck_cards.hpp"
 #include "deck/deck_walk.hpp"
@@ -43,6 +44,11 @@ class DeckRunner : private DeckVisitor<Real> {
     if (options.energy && options.format != TableFormat::csv) {
       energy_ = std::make_unique<EnergyLine<Real>>(printer);
       observers_.push_back(energy_.get());
+    }
+    if (options.blowup_warnings) {
+      blowups_ = std::make_unique<BlowupWatch<Real>>(cards.deck_name(), printer.dialect(),
+                                                     options.format == TableFormat::csv, warnings);
+      observers_.push_back(blowups_.get());
     }
     if constexpr (std::is_same_v<Real, float>)
       if (options.observer) observers_.push_back(options.observer);
@@ -124,6 +130,7 @@ class DeckRunner : private DeckVisitor<Real> {
   std::unique_ptr<PrintoutWriter<Real>> printout_;
   std::unique_ptr<CsvTable<Real>> csv_;
   std::unique_ptr<EnergyLine<Real>> energy_;
+  std::unique_ptr<BlowupWatch<Real>> blowups_;
   std::vector<Observer<Real>*> observers_;
   int runs_ = 0;
 };

@@ -29,6 +29,8 @@ struct DeckOptions {
   // Asked after every step of every run (core/observer.hpp): the command's
   // termination signal. run_deck then throws core::RunStopped.
   const StopRequest* stop = nullptr;
+  // A warning on warnings for each run that blows up (deck/blowup_watch.hpp).
+  bool blowup_warnings = false;
 };
 
 // Runs every run of the deck, in order, until the program's STOP. Bad cards

@@ -195,4 +195,29 @@ void edit_f(std::string& record, double value, int w, int d, Dialect dialect) {
   detail::edit_fixed(record, value, w, d, dialect);
 }
 
+namespace {
+template <class Real>
+bool prints_a_number(Real value, int w, int d, Dialect dialect) {
+  if (!std::isfinite(value)) return false;
+  // A field that does not fit is all asterisks; a number has none.
+  std::string field;
+  detail::edit_fixed(field, value, w, d, dialect);
+  return !field.empty() && field.front() != '*';
+}
+}  // namespace
+
+bool f_prints_a_number(float value, int w, int d, Dialect dialect) {
+  return prints_a_number(value, w, d, dialect);
+}
+
+bool f_prints_a_number(double value, int w, int d, Dialect dialect) {
+  return prints_a_number(value, w, d, dialect);
+}
+
+double f_number_bound(int w, int d) {
+  const int digits = w - d - 2;
+  if (digits < 1) return 0;
+  return detail::powers_of_ten[static_cast<std::size_t>(std::min(digits, 22))] - 1;
+}
+
 }  // namespace solwave::fio

@@ -20,6 +20,15 @@ void edit_i(std::string& record, std::int64_t value, int w);
 void edit_f(std::string& record, float value, int w, int d, Dialect dialect);
 void edit_f(std::string& record, double value, int w, int d, Dialect dialect);
 
+// Whether Fw.d prints value as a number: not NaN, Infinity or w asterisks.
+bool f_prints_a_number(float value, int w, int d, Dialect dialect);
+bool f_prints_a_number(double value, int w, int d, Dialect dialect);
+// A magnitude up to which Fw.d prints every value as a number, the quick
+// test before f_prints_a_number: 10^(w-d-2) - 1, which rounds to at most
+// w-d-2 digits before the point and leaves room for a sign; 0 when w has
+// no room for a sign, a digit and the point beside d decimals.
+double f_number_bound(int w, int d);
+
 namespace detail {
 // Fw.d by fmt alone, without the exact path edit_f takes when w + d <= 19
 // (exact_fixed.hpp): the reference the exact path is checked against.

@@ -477,21 +477,8 @@ bool write_f10_5_fields(char* out, std::span<const float> values, Dialect dialec
 
 namespace {
 
-// Writes the field; whether it printed as a number (not NaN, Infinity or
-// asterisks). For DOUBLE PRECISION that is not told: false.
-template <class Real>
-bool write_field(char* out, Real value, Dialect dialect) {
-  if constexpr (std::is_same_v<Real, float>) {
-    return detail::f10_5(out, value, dialect);
-  } else {
-    detail::write_f(out, value, detail::kWidth, detail::kDigits, dialect);
-    return false;
-  }
-}
-
-// The records are made a batch at a time, up to 64 (a word of the
-// observer's not_numbers), and the printer's observer is told of a batch at
-// once: a call per record had cost as much as the formatting of its fields.
+// The records are made a batch at a time in the printer's block, so that
+// the printer is asked for room once a batch, not once a record.
 constexpr std::size_t kBatch = 64;
 constexpr std::size_t kRecordRoom = detail::kFields * detail::kWidth + 1;  // and its '\n'
 
@@ -509,23 +496,21 @@ void print_records(Printer& printer, std::span<const Real> values) {
     // the last field's edit to write past its ten columns.
     char* const begin = printer.record_space(batch * kRecordRoom + detail::f10_5_room);
     char* out = begin;
-    std::uint64_t not_numbers = 0;
     for (std::size_t k = 0; k < batch; ++k) {
       const std::size_t count = std::min<std::size_t>(detail::kFields, values.size() - at);
-      bool numbers = count > 0;
       if constexpr (std::is_same_v<Real, float>) {
-        numbers &= detail::write_f10_5_fields(out, values.subspan(at, count), dialect);
+        detail::write_f10_5_fields(out, values.subspan(at, count), dialect);
       } else {
         for (std::size_t i = 0; i < count; ++i)
-          numbers &= write_field(out + i * detail::kWidth, values[at + i], dialect);
+          detail::write_f(out + i * detail::kWidth, values[at + i], detail::kWidth, detail::kDigits,
+                          dialect);
       }
       // After the fields: an edit may have written past its columns.
       out += count * detail::kWidth;
       *out++ = '\n';
-      not_numbers |= std::uint64_t{!numbers} << k;
       at += count;
     }
-    printer.take_records(static_cast<std::size_t>(out - begin), batch, not_numbers);
+    printer.take_records(static_cast<std::size_t>(out - begin));
     records -= batch;
   }
 }

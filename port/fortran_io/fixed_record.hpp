@@ -7,8 +7,7 @@
 //
 // The records are formatted straight into the printer's block
 // (Printer::record_space). A REAL is edited by a digit generator for F10.5
-// alone (fixed_record.cpp), which also tells the printer's observer when a
-// record holds numbers only; a DOUBLE PRECISION item by the exact path of
+// alone (fixed_record.cpp); a DOUBLE PRECISION item by the exact path of
 // exact_fixed.hpp. Both print the text of the general edit_f, byte for
 // byte: tests/fortran_io/fixed_record_test.cpp checks the records against
 // PrintStatement on edge values, and bench_exhaustive_f_edit --path record

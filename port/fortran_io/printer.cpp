@@ -117,9 +117,9 @@ Printer::~Printer() {
   writer_.reset();  // ends the thread, which has nothing left to write
 }
 
-void Printer::write_record(std::string_view record, RecordContent content) {
+void Printer::write_record(std::string_view record) {
   std::memcpy(record_space(record.size()), record.data(), record.size());
-  take_record(record.size(), content);
+  take_record(record.size());
 }
 
 const std::string& Printer::text() const {
@@ -136,32 +136,20 @@ char* Printer::record_space(std::size_t n) {
   return buffer_.data() + used_;
 }
 
-void Printer::take_record(std::size_t length, RecordContent content) {
+void Printer::take_record(std::size_t length) {
   buffer_[used_ + length] = '\n';
-  const std::string_view record(buffer_.data() + used_, length);
-  used_ += length + 1;
-  if (!out_) buffer_.resize(used_);
-  // Shown before the block may go to the writer thread, while record still
-  // points into it.
-  if (observer_) observer_->record(record, content);
-  if (out_ && used_ >= threshold_) pass_on();
+  take_records(length + 1);
 }
 
-void Printer::take_records(std::size_t bytes, std::size_t count, std::uint64_t not_numbers) {
-  const std::string_view text(buffer_.data() + used_, bytes);
+void Printer::take_records(std::size_t bytes) {
   used_ += bytes;
-  if (!out_) buffer_.resize(used_);
-  if (observer_) observer_->records(text, count, not_numbers);
-  if (out_ && used_ >= threshold_) pass_on();
-}
-
-void RecordObserver::records(std::string_view text, std::size_t count, std::uint64_t not_numbers) {
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t end = text.find('\n');
-    record(text.substr(0, end),
-           (not_numbers >> k & 1) != 0 ? RecordContent::text : RecordContent::numbers);
-    text.remove_prefix(end + 1);
+  if (!out_) {
+    buffer_.resize(used_);
+    return;
   }
+  if (used_ < threshold_) return;
+  pass_on();
+  if (block_callback_) block_callback_();
 }
 
 void Printer::pass_on() {

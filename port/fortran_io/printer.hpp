@@ -2,8 +2,8 @@
 // records, and the sink the records go to.
 #pragma once
 
-#include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -22,25 +22,6 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// What the code that made a record vouches for: numbers, a record of
-// fields of F editing that all printed as numbers (no NaN, Infinity or
-// asterisks); text, nothing (any record).
-enum class RecordContent { text, numbers };
-
-// Told of every record a Printer is given, after it is taken (the command
-// watches the printout for a run that blows up, and for a signal to stop at
-// a whole record). It may throw: the record is kept all the same.
-class RecordObserver {
- public:
-  virtual ~RecordObserver() = default;
-  // record without its '\n'.
-  virtual void record(std::string_view record, RecordContent content) = 0;
-  // count records at once (at most 64), each ended by '\n' in text; bit k
-  // of not_numbers is set when record k is not vouched for (text), clear
-  // when it holds numbers. By default each is shown to record() in turn.
-  virtual void records(std::string_view text, std::size_t count, std::uint64_t not_numbers);
-};
-
 // Collects records, each ended by '\n'. With a FILE* it writes through a
 // buffer; without one it keeps the whole printout for text().
 //
@@ -51,6 +32,9 @@ class RecordObserver {
 // buffer that stays there), the FILE touched by that thread alone until
 // flush() returns. A failed write is thrown as OutputError by the next
 // write_record() or flush(); blocks after it are dropped, never written.
+//
+// The printer knows records as bytes ended by '\n', nothing of what they
+// say: what watches a run watches its state (deck/blowup_watch.hpp).
 class Printer {
  public:
   explicit Printer(Dialect dialect, std::FILE* out = nullptr, bool background = false);
@@ -59,24 +43,26 @@ class Printer {
   ~Printer();  // flushes what is left, ignoring errors
 
   Dialect dialect() const { return dialect_; }
-  void write_record(std::string_view record, RecordContent content = RecordContent::text);
+  void write_record(std::string_view record);
   // A record made in place: record_space(n) gives room for n characters
   // where the next record goes; take_record(length) takes the first length
   // of them (length <= n) as that record, as write_record would. Nothing
   // else may be done with the Printer between the two.
   char* record_space(std::size_t n);
-  void take_record(std::size_t length, RecordContent content = RecordContent::text);
+  void take_record(std::size_t length);
   // Records made in place in the room of record_space(), each ended by
-  // '\n' by the caller: takes the first bytes of it as count whole records
-  // (at most 64), as take_record would one by one, and tells the observer
-  // of them at once (RecordObserver::records, not_numbers as there).
-  void take_records(std::size_t bytes, std::size_t count, std::uint64_t not_numbers);
+  // '\n' by the caller: takes the first bytes of it, whole records, as
+  // take_record would one by one.
+  void take_records(std::size_t bytes);
   // Writes out everything so far and waits until it is written; throws
   // OutputError.
   void flush();
   // Without a FILE*, the printout; with one, the records not yet passed on.
   const std::string& text() const;
-  void set_record_observer(RecordObserver* observer) { observer_ = observer; }
+  // With a FILE*: called after each block is passed on to it (or to the
+  // writer thread), for the command's checks for a signal and for a failed
+  // write. It may throw: the block is passed on all the same.
+  void set_block_callback(std::function<void()> callback) { block_callback_ = std::move(callback); }
 
  private:
   void pass_on();  // the buffer to the FILE, or to the writer thread
@@ -95,7 +81,7 @@ class Printer {
   // of buffer_ (buffer_ stays with this thread, in its cache).
   std::string block_;
   mutable std::string unwritten_;  // for text() with a FILE*
-  RecordObserver* observer_ = nullptr;
+  std::function<void()> block_callback_;
   std::unique_ptr<BlockWriter> writer_;  // with background
 };
 

@@ -12,8 +12,9 @@
 // Departures (listed in legacy/RECONSTRUCTION.md): where the program would
 // take a subscript outside DIMENSION 510 or divide by zero in MOD, a guard
 // stops the run with a DeckError that names the card field responsible.
-// Beside the program, not in it: after each step the caller's stop request
-// is asked (a termination signal), before the next step begins.
+// Beside the program, not in it: the caller's observers are shown each run
+// and each printed state, and its stop request (a termination signal) is
+// asked after each step (RunHooks, solwave_literal.hpp).
 
 #include "literal/solwave_literal.hpp"
 
@@ -53,7 +54,7 @@ std::string element(const char* array, int i, int j) {
 }
 
 template <class REAL>
-void run_program(fio::CardReader& cards, fio::Printer& printer, const core::StopRequest* stop) {
+void run_program(fio::CardReader& cards, fio::Printer& printer, const RunHooks<REAL>& hooks) {
   using std::abs;
   using std::sqrt;
   using ReadStatement = typename Statements<REAL>::Read;
@@ -68,6 +69,39 @@ void run_program(fio::CardReader& cards, fio::Printer& printer, const core::Stop
   Array2<REAL, DIMENSION, 2> V("V(510,2)"), A("A(510,2)");
   // Where N, JV, JV2 and IPRINT were punched, for the guards' messages.
   fio::FieldLocation N_field, JV_field, JV2_field, IPRINT_field;
+  // Not the program's: the run and its printed states as the observers
+  // are shown them.
+  core::RunSetup<REAL> observed_run;
+  observed_run.number = 0;  // counted up as each run begins
+  core::StringState<REAL> observed;
+  auto begin_observed_run = [&] {
+    if (hooks.observers.empty()) return;
+    ++observed_run.number;
+    observed_run.particles = N;
+    observed_run.string = {MASS, G, ALPHA, DX, T0};
+    observed_run.tension_formula = ITEN;
+    observed_run.eps = EPS;
+    observed_run.timestep = DT;
+    observed_run.timesteps = KMAX;
+    observed_run.print_interval = IPRINT;
+    observed_run.initial_velocity.clear();
+    for (int i = 1; i <= N; ++i) observed_run.initial_velocity.push_back(V(i, 2));
+    for (core::Observer<REAL>* observer : hooks.observers) observer->begin_run(observed_run);
+  };
+  auto observe = [&] {
+    if (hooks.observers.empty()) return;
+    const auto n = static_cast<std::size_t>(N > 0 ? N : 0);
+    observed.position.resize(n);
+    observed.velocity.resize(n);
+    observed.previous_acceleration.resize(n);
+    for (int i = 1; i <= N; ++i) {
+      observed.position[static_cast<std::size_t>(i - 1)] = Y(i);
+      observed.velocity[static_cast<std::size_t>(i - 1)] = V(i, 2);
+      observed.previous_acceleration[static_cast<std::size_t>(i - 1)] = A(i, 2);
+    }
+    observed.timestep = K;
+    for (core::Observer<REAL>* observer : hooks.observers) observer->observe(observed_run, observed);
+  };
 
   // C     SPECIFY INPUT PARAMETERS
   {  // READ 1003,MASS,G,ALPHA,DX,T0
@@ -145,6 +179,7 @@ L15:
   }
   K = 0;
   ISTEP = 1;
+  begin_observed_run();
   // C     PRINT INITIAL CONDITIONS & PARAMETERS
   {  // PRINT 2001,N,ITEN,MASS,T0,ALPHA,G,EPS,DT,DX
     PrintStatement p(printer, F2001);
@@ -179,6 +214,7 @@ L15:
     for (I = 1; I <= N; ++I) p.put(Y(I));
     p.end();
   }
+  observe();
   // C     UPDATE VELOCITIES, ACCELERATIONS
 L39:
   K = K + 1;
@@ -255,8 +291,9 @@ L170:
     for (I = 1; I <= N; ++I) p.put(Y(I));
     p.end();
   }
+  observe();
 L180:
-  if (stop && stop->requested()) throw core::RunStopped();  // not the program's
+  if (hooks.stop && hooks.stop->requested()) throw core::RunStopped();  // not the program's
   if (K < KMAX) goto L39;
   if (IV == 0) goto L15;
   if (ITEPS == 0) goto L9;
@@ -266,14 +303,14 @@ L180:
 
 }  // namespace
 
-void run(fio::CardReader& cards, fio::Printer& printer, const core::StopRequest* stop) {
-  run_program<float>(cards, printer, stop);
+void run(fio::CardReader& cards, fio::Printer& printer, const RunHooks<float>& hooks) {
+  run_program<float>(cards, printer, hooks);
 }
 
 void run(fio::CardReader& cards, fio::Printer& printer, const arith::ArithmeticModel& machine,
-         const core::StopRequest* stop) {
+         const RunHooks<arith::HistoricalFloat>& hooks) {
   const arith::ModelScope scope(machine);
-  run_program<arith::HistoricalFloat>(cards, printer, stop);
+  run_program<arith::HistoricalFloat>(cards, printer, hooks);
 }
 
 }  // namespace solwave::literal

@@ -301,55 +301,6 @@ TEST(FixedRecord, FieldsAtOnceMatchGeneralPathAvx512) {
   check_fields_by(detail::FieldPath::avx512);
 }
 
-// Keeps what the printer's observer is told.
-class Told : public RecordObserver {
- public:
-  void record(std::string_view record, RecordContent content) override {
-    records.emplace_back(record);
-    contents.push_back(content);
-  }
-  std::vector<std::string> records;
-  std::vector<RecordContent> contents;
-};
-
-// The records of a table as the observer is told them: the text as the
-// printout holds it, and numbers only for a record of REALs with no NaN,
-// Infinity or asterisks; DOUBLE PRECISION records are not vouched for.
-TEST(FixedRecord, TheObserverIsToldWhichRecordsHoldNumbersOnly) {
-  std::mt19937 random(301);
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-  const float odd[] = {std::numeric_limits<float>::quiet_NaN(),
-                       -std::numeric_limits<float>::infinity(), 16384.0f, -1000.0f, 9999.999995f};
-  for (Dialect dialect : kDialects) {
-    for (std::size_t n : {0u, 1u, 9u, 10u, 31u, 301u, 510u}) {
-      std::vector<float> values(n);
-      for (float& v : values) v = std::ldexp(unit(random), static_cast<int>(random() % 20) - 8);
-      // Now and then a value that does not print as a number.
-      for (std::size_t i = 0; i < n; i += 1 + random() % 40) values[i] = odd[random() % 5];
-      Printer printer(dialect);
-      Told told;
-      printer.set_record_observer(&told);
-      print_10f10_5(printer, values);
-      std::string joined;
-      for (std::size_t r = 0; r < told.records.size(); ++r) {
-        joined += told.records[r] + "\n";
-        EXPECT_EQ(told.contents[r] == RecordContent::numbers,
-                  !told.records[r].empty() && looks_like_a_number(told.records[r]))
-            << name(dialect) << " n=" << n << " [" << told.records[r] << "]";
-      }
-      EXPECT_EQ(joined, printer.text());
-      EXPECT_EQ(joined, by_statement(values, dialect));
-      std::vector<double> doubles(values.begin(), values.end());
-      Printer double_printer(dialect);
-      Told double_told;
-      double_printer.set_record_observer(&double_told);
-      print_10f10_5(double_printer, doubles);
-      for (RecordContent content : double_told.contents) EXPECT_EQ(content, RecordContent::text);
-      EXPECT_EQ(double_printer.text(), by_statement(doubles, dialect));
-    }
-  }
-}
-
 // Through a FILE, in blocks: the records formatted in the printer's block
 // are the bytes of those kept without one, across many blocks, with
 // records of other statements and a record longer than a block between.
