@@ -33,8 +33,7 @@ StringState<Real> state_of(long step, std::vector<Real> y) {
   return state;
 }
 
-std::string told(const std::string& timestep, const std::string& field, int particle,
-                 int run = 1) {
+std::string told(const std::string& timestep, const std::string& field, int particle, int run = 1) {
   return "test.deck: warning: run " + std::to_string(run) + " blows up: timestep " + timestep +
          " prints \"" + field + "\" for particle P" + std::to_string(particle) + " (Y(" +
          std::to_string(particle + 1) + ")); the printout goes on as the program's\n";
