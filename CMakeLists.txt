@@ -51,7 +51,9 @@ add_subdirectory(fuzz)
 cmake_host_system_information(RESULT solwave_cores QUERY NUMBER_OF_LOGICAL_CORES)
 set(SOLWAVE_TEST_TIMEOUT "" CACHE STRING
   "seconds each test may take in the target test (empty: ctest's default)")
-set(CMAKE_CTEST_ARGUMENTS --parallel ${solwave_cores} --output-on-failure --no-tests=error)
+# The exhaustive checks (ctest -L exhaustive, an hour of CPU) are left out.
+set(CMAKE_CTEST_ARGUMENTS --parallel ${solwave_cores} --output-on-failure --no-tests=error
+  --label-exclude exhaustive)
 if(SOLWAVE_TEST_TIMEOUT)
   list(APPEND CMAKE_CTEST_ARGUMENTS --timeout ${SOLWAVE_TEST_TIMEOUT})
 endif()

@@ -23,5 +23,6 @@ target_link_libraries(bench_large_string PRIVATE solwave_deck)
 add_executable(bench_stream_copy ${bench_all} stream_copy.cpp)
 target_link_libraries(bench_stream_copy PRIVATE Threads::Threads)
 
-add_executable(bench_exhaustive_f_edit ${bench_all} exhaustive_f_edit.cpp)
+# Built always: ctest -L exhaustive runs it (tests/fortran_io/CMakeLists.txt).
+add_executable(bench_exhaustive_f_edit exhaustive_f_edit.cpp)
 target_link_libraries(bench_exhaustive_f_edit PRIVATE solwave_fio Threads::Threads)
