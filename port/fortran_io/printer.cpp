@@ -37,9 +37,9 @@ constexpr std::size_t background_threshold = 1 << 16;
 // Copies n bytes to a block the writer thread will write, with
 // non-temporal stores where there are (SSE2, every x86-64): the bytes go to
 // memory without taking the block's lines into this processor's cache. A
-// block comes back from the thread with its lines in the other processor's
-// cache, where the kernel read them; storing into them the ordinary way
-// took each line back across, which cost more than the thread saved
+// block's memory comes back from the thread with its lines in the other
+// processor's cache, where the kernel read them, and an ordinary store
+// takes each line back across; a non-temporal one does not
 // (docs/performance.md, "The writer thread"). The records themselves are
 // made in a buffer that never leaves this thread.
 void copy_to_block(char* to, const char* from, std::size_t n) {
