@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "deck/blowup_watch.hpp"
 #include "deck/csv_table.hpp"
 #include "deck/deck_cards.hpp"
 #include "deck/deck_walk.hpp"
@@ -31,7 +32,8 @@ class DeckRunner : private DeckVisitor<Real> {
         warnings_(warnings),
         progress_(warnings, options.progress),
         progress_enabled_(options.progress),
-        threads_(options.threads) {
+        threads_(options.threads),
+        stop_(options.stop) {
     if (options.format == TableFormat::printout) {
       printout_ = std::make_unique<PrintoutWriter<Real>>(printer);
       observers_.push_back(printout_.get());
@@ -42,6 +44,11 @@ class DeckRunner : private DeckVisitor<Real> {
     if (options.energy && options.format != TableFormat::csv) {
       energy_ = std::make_unique<EnergyLine<Real>>(printer);
       observers_.push_back(energy_.get());
+    }
+    if (options.blowup_warnings) {
+      blowups_ = std::make_unique<BlowupWatch<Real>>(cards.deck_name(), printer.dialect(),
+                                                     options.format == TableFormat::csv, warnings);
+      observers_.push_back(blowups_.get());
     }
     if constexpr (std::is_same_v<Real, float>)
       if (options.observer) observers_.push_back(options.observer);
@@ -108,7 +115,7 @@ class DeckRunner : private DeckVisitor<Real> {
 
   void run_one(const RunSetup<Real>& run, const TimestepCard<Real>& timestep) {
     try {
-      simulate(run, observers_, progress_enabled_ ? &progress_ : nullptr, threads_);
+      simulate(run, observers_, progress_enabled_ ? &progress_ : nullptr, threads_, stop_);
     } catch (const PrintIntervalZero&) {
       fail(timestep.print_interval_field, print_interval_zero_message());
     }
@@ -119,9 +126,11 @@ class DeckRunner : private DeckVisitor<Real> {
   ProgressMeter progress_;
   bool progress_enabled_;
   int threads_;
+  const StopRequest* stop_;
   std::unique_ptr<PrintoutWriter<Real>> printout_;
   std::unique_ptr<CsvTable<Real>> csv_;
   std::unique_ptr<EnergyLine<Real>> energy_;
+  std::unique_ptr<BlowupWatch<Real>> blowups_;
   std::vector<Observer<Real>*> observers_;
   int runs_ = 0;
 };
