@@ -108,12 +108,14 @@ target_link_libraries(solwave_analysis PUBLIC solwave_deck solwave_printout fmt:
 find_package(yaml-cpp REQUIRED)
 add_library(solwave_tools
   tools/card_picture.cpp
+  tools/card_text_checks.cpp
   tools/deck_check.cpp
   tools/deck_listing.cpp
   tools/printout_diff.cpp
   tools/punch_cards.cpp
   tools/punch_values.cpp
   tools/spec_file.cpp
+  tools/stability.cpp
   tools/unread_cards.cpp
 )
 target_include_directories(solwave_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,8 @@
 // What is reported, and why:
 //   - a card: tabs, control characters and bytes that are not ASCII (a
 //     card punch has none; a UTF-8 character takes two or more columns),
-//     anything but blanks past column 80 (the FORMATs never read it);
+//     anything but blanks past column 80 (the FORMATs never read it):
+//     tools/card_text_checks.hpp;
 //   - a field: an F field with d > 0 punched without a decimal point
 //     (X3.9-1978 13.5.9.1: the point is implied d digits from the right);
 //     one that reads differently with blanks ignored and with blanks as
@@ -18,7 +19,7 @@
 //     field that reads NaN or an infinity, which the program runs all the
 //     same;
 //   - a run whose shortest wave grows, under the scheme (2.2)-(2.3), by
-//     more than 10^4 within its KMAX steps (estimate_stability), at the
+//     more than 10^4 within its KMAX steps (tools/stability.hpp), at the
 //     tension its largest initial velocity makes;
 //   - a second velocity card on a string of N != 101: READ 1004 fills
 //     V(JV2..100) whatever N is, which is the right end only for N = 101;
@@ -32,7 +33,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <limits>
 #include <cstring>
 #include <map>
@@ -45,6 +45,7 @@
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/edit_input.hpp"
 #include "program/facts.hpp"
+#include "tools/card_text_checks.hpp"
 #include "tools/deck_listing.hpp"
 #include "tools/unread_cards.hpp"
 
@@ -131,7 +132,7 @@ class DeckCheck : public fio::ReadObserver, private core::DeckVisitor<float> {
 
   void card(int number, const std::string& text) override {
     cards.push_back(Card{number, text, reading_past_stop_ ? -1 : int(statements.size()) - 1, {}});
-    check_characters(number, text);
+    check_card_text(number, text, diagnostics);
   }
 
   void field(const fio::FieldRead& read) override {
@@ -187,44 +188,6 @@ class DeckCheck : public fio::ReadObserver, private core::DeckVisitor<float> {
         }
         second_last_nonzero_ = i;
       }
-    }
-  }
-
-  void check_characters(int number, const std::string& text) {
-    bool tab = false, control = false, non_ascii = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      const auto c = static_cast<unsigned char>(text[i]);
-      const int column = static_cast<int>(i) + 1;
-      if (c == '\t' && !tab) {
-        tab = true;
-        diagnose(number, column,
-                 fmt::format("a tab in column {}: it is one column, not blanks to a tab stop, "
-                             "and no number; punch blanks",
-                             column),
-                 false);
-      } else if ((c < 0x20 || c == 0x7f) && c != '\t' && !control) {
-        control = true;
-        diagnose(number, column,
-                 fmt::format("control character {:#04x} in column {}: a card has none", c, column),
-                 false);
-      } else if (c >= 0x80 && !non_ascii) {
-        non_ascii = true;
-        diagnose(number, column,
-                 fmt::format("byte {:#04x} in column {} is not ASCII: a card punch has no such "
-                             "character, and a UTF-8 character takes more than one column",
-                             c, column),
-                 false);
-      }
-    }
-    if (text.size() > kCardColumns) {
-      std::string_view past(text.data() + kCardColumns, text.size() - kCardColumns);
-      std::size_t first = past.find_first_not_of(' ');
-      if (first != std::string_view::npos)
-        diagnose(number, kCardColumns + 1 + static_cast<int>(first),
-                 fmt::format("the card goes on past column 80 (to column {}): a card has 80 "
-                             "columns and no FORMAT reads beyond them",
-                             text.size()),
-                 false);
     }
   }
 
@@ -406,82 +369,7 @@ class DeckCheck : public fio::ReadObserver, private core::DeckVisitor<float> {
   std::map<std::string, fio::FieldLocation> fields_;  // the last field read into each name
 };
 
-// F'(s)/T0: the stiffness of a segment against a change of its rise, for
-// the y-force F(s) = |T| dy/r of (2.1) at slope s = |dy/dx| >= 0.
-double stiffness(int iten, double eps, double s) {
-  const double root = std::sqrt(1 + s * s);
-  if (iten == 2)  // |T| = T0*(1 + s + eps*s^2), F/T0 = (1 + s + eps*s^2) s/r
-    return (1 + 2 * eps * s) * s / root + (1 + s + eps * s * s) / (root * root * root);
-  // (2.4), and ITEN neither 1 nor 2 (law 1): F/T0 = (1-eps) s + eps s r
-  return (1 - eps) + eps * (1 + 2 * s * s) / root;
-}
-
 }  // namespace
-
-double step_growth(double h) {
-  // Durand-Kerner on z^3 + a z^2 + b z + c.
-  const std::complex<double> a = (3 * h * h - 8) / 4, b = (4 + 2 * h * h) / 4, c = -h * h / 4;
-  const auto p = [&](std::complex<double> z) { return ((z + a) * z + b) * z + c; };
-  std::complex<double> z[3] = {{0.4, 0.9}, {0.4, 0.9}, {0.4, 0.9}};
-  z[1] = z[0] * z[0];
-  z[2] = z[1] * z[0];
-  for (int iteration = 0; iteration < 500; ++iteration) {
-    double change = 0;
-    for (int i = 0; i < 3; ++i) {
-      std::complex<double> d = 1;
-      for (int j = 0; j < 3; ++j)
-        if (j != i) d *= z[i] - z[j];
-      if (d == 0.0) continue;
-      const std::complex<double> step = p(z[i]) / d;
-      z[i] -= step;
-      change = std::max(change, std::abs(step));
-    }
-    if (change < 1e-15) break;
-  }
-  return std::max({std::abs(z[0]), std::abs(z[1]), std::abs(z[2])});
-}
-
-std::optional<StabilityEstimate> estimate_stability(double mass, double dx, double t0, int iten,
-                                                    double eps, double dt,
-                                                    double largest_velocity) {
-  for (double value : {mass, dx, t0, dt})
-    if (!(value > 0) || !std::isfinite(value)) return std::nullopt;
-  if (!std::isfinite(eps) || !std::isfinite(largest_velocity)) return std::nullopt;
-  StabilityEstimate e;
-  e.wave_speed = std::sqrt(t0 * dx / mass);
-  // The slope: a simple wave of the continuous string m/dx y_tt = (F(y_x))_x
-  // carries the velocity v = integral from 0 to s of c(u) du, with
-  // c(u) = sqrt(F'(u) dx/m); the slope is where that reaches the largest
-  // velocity given (for the linear law, s = v/c: d'Alembert's bound).
-  const auto speed_at = [&](double s) {
-    return e.wave_speed * std::sqrt(std::max(stiffness(iten, eps, s), 0.0));
-  };
-  const bool nonlinear = iten == 2 || eps != 0;
-  e.speed = e.wave_speed;
-  if (nonlinear && largest_velocity > 0) {
-    const double step = largest_velocity / e.wave_speed / 2000;
-    double v = 0, s = 0, previous = speed_at(0);
-    for (int i = 0; i < 200000 && v < largest_velocity; ++i) {
-      const double next = speed_at(s + step);
-      v += (previous + next) / 2 * step;
-      s += step;
-      previous = next;
-      e.speed = std::max(e.speed, next);  // the fastest wave at any slope up to s
-    }
-    e.slope = s;
-  } else {
-    e.slope = largest_velocity / e.wave_speed;
-  }
-  e.courant = e.speed * dt / dx;
-  // The shortest wave, y(i) alternating, oscillates at omega = 2c/DX.
-  e.growth = step_growth(2 * e.courant);
-  // F10.5 prints asterisks from |y| = 10^4: the threshold is a growth of
-  // the shortest wave by 10^4 over the run (docs/commands/check.md gives
-  // the runs it was checked against).
-  e.steps =
-      e.growth > 1 ? std::log(1e4) / std::log(e.growth) : std::numeric_limits<double>::infinity();
-  return e;
-}
 
 CheckResult check_deck(std::istream& deck, const std::string& name, const CheckOptions& options,
                        std::ostream& listing, std::ostream& diagnostics) {
