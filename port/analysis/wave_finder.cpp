@@ -33,11 +33,27 @@ struct Sides {
   std::vector<char> higher;  // whether there is a higher one that way
 };
 
-Sides sweep_left(const std::vector<double>& s) {
-  const Index n = static_cast<Index>(s.size());
-  Sides left{std::vector<double>(s.size()), std::vector<char>(s.size())};
+// The buffers of a sweep, kept from one timestep to the next: a fresh
+// allocation of arrays of N each time costs more in page faults than the
+// sweeps themselves.
+struct Buffers {
+  std::vector<double> s, gap;
   std::vector<Index> stack;
-  std::vector<double> gap(s.size());  // lowest of (the entry below, this]
+  Sides left, right;
+};
+Buffers& buffers() {
+  thread_local Buffers b;
+  return b;
+}
+
+void sweep_left(const std::vector<double>& s, Sides& left) {
+  const Index n = static_cast<Index>(s.size());
+  left.low.resize(s.size());
+  left.higher.resize(s.size());
+  std::vector<Index>& stack = buffers().stack;
+  stack.clear();
+  std::vector<double>& gap = buffers().gap;  // lowest of (the entry below, this]
+  gap.resize(s.size());
   for (Index i = 0; i < n; ++i) {
     double low = s[i];
     while (!stack.empty() && s[stack.back()] < s[i]) {
@@ -48,14 +64,16 @@ Sides sweep_left(const std::vector<double>& s) {
     left.low[i] = gap[i] = low;
     stack.push_back(i);
   }
-  return left;
 }
 
-Sides sweep_right(const std::vector<double>& s) {
+void sweep_right(const std::vector<double>& s, Sides& right) {
   const Index n = static_cast<Index>(s.size());
-  Sides right{std::vector<double>(s.size()), std::vector<char>(s.size())};
-  std::vector<Index> stack;
-  std::vector<double> gap(s.size());
+  right.low.resize(s.size());
+  right.higher.resize(s.size());
+  std::vector<Index>& stack = buffers().stack;
+  stack.clear();
+  std::vector<double>& gap = buffers().gap;
+  gap.resize(s.size());
   for (Index i = n - 1; i >= 0; --i) {
     double low = s[i];
     while (!stack.empty() && s[stack.back()] <= s[i]) {  // only a higher one on the right
@@ -66,7 +84,6 @@ Sides sweep_right(const std::vector<double>& s) {
     right.low[i] = gap[i] = low;
     stack.push_back(i);
   }
-  return right;
 }
 
 double crest_base(const Sides& left, const Sides& right, Index crest) {
@@ -156,10 +173,14 @@ void deepest_well(const std::vector<double>& s, Index i, Index first, Index last
 // The waves of one sign: the crests of s = sign * y.
 void find_signed(std::span<const double> y, double dx, const WaveCriteria& criteria, int sign,
                  std::vector<Wave>& waves) {
-  std::vector<double> s(y.size());
+  std::vector<double>& s = buffers().s;
+  s.resize(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) s[i] = std::isnan(y[i]) ? 0.0 : sign * y[i];
   const Index n = static_cast<Index>(s.size());
-  const Sides left = sweep_left(s), right = sweep_right(s);
+  Sides& left = buffers().left;
+  Sides& right = buffers().right;
+  sweep_left(s, left);
+  sweep_right(s, right);
 
   // Candidates: crests whose base is at least half their height below them,
   // whatever the threshold; the waves are those of them above it.
