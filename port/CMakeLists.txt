@@ -4,6 +4,9 @@
 add_library(solwave_program INTERFACE)
 target_include_directories(solwave_program INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# How every message quotes text it did not write (port/quoting/).
+add_subdirectory(quoting)
+
 # The FORTRAN formatted-I/O runtime.
 add_library(solwave_fio
   fortran_io/deck_error.cpp
@@ -19,7 +22,11 @@ add_library(solwave_fio
 target_include_directories(solwave_fio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Threads: the Printer's writer thread (fortran_io/printer_writer.hpp).
 find_package(Threads REQUIRED)
-target_link_libraries(solwave_fio PUBLIC solwave_program fmt::fmt Threads::Threads)
+target_link_libraries(solwave_fio PUBLIC solwave_program solwave_quoting fmt::fmt Threads::Threads)
+
+# The command's input and output: files written, decks read, signals,
+# messages (port/command_io/).
+add_subdirectory(command_io)
 
 # The line-for-line translation of legacy/solwave.f: the reference engine.
 add_library(solwave_literal literal/solwave_literal.cpp)
@@ -39,7 +46,7 @@ add_library(solwave_arith
   arith/float_format.cpp
 )
 target_include_directories(solwave_arith PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(solwave_arith PUBLIC PkgConfig::GMP fmt::fmt)
+target_link_libraries(solwave_arith PUBLIC PkgConfig::GMP fmt::fmt PRIVATE solwave_quoting)
 
 # ---------------------------------------------------------------------------
 # The modern simulation core (port/core/): state, tension laws, stepper,

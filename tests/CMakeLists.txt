@@ -33,6 +33,8 @@ function(add_solwave_test name)
 endfunction()
 
 add_subdirectory(program)
+add_subdirectory(quoting)
+add_subdirectory(command_io)
 add_subdirectory(fortran_io)
 
 # Shared by the tests of the command: a command line through the shell.

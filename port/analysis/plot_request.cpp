@@ -11,6 +11,7 @@
 #include "analysis/figures.hpp"
 #include "analysis/input_feed.hpp"
 #include "analysis/timeline.hpp"
+#include "quoting/printable.hpp"
 
 namespace solwave::analysis {
 
@@ -25,7 +26,7 @@ int parse_int(std::string_view text, const std::string& what) {
   int value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size())
-    throw PlotError(fmt::format("'{}' is not a {}", text, what));
+    throw PlotError(fmt::format("'{}' is not a {}", quoting::printable(text), what));
   return value;
 }
 
@@ -67,11 +68,12 @@ std::vector<int> parse_timesteps(const std::string& list) {
 std::pair<int, int> parse_particles(const std::string& range) {
   const std::size_t colon = range.find(':');
   if (colon == std::string::npos)
-    throw PlotError(fmt::format("'{}' is not a particle range A:B", range));
+    throw PlotError(fmt::format("'{}' is not a particle range A:B", quoting::printable(range)));
   const std::string_view text = range;
   const int first = parse_int(text.substr(0, colon), "particle");
   const int last = parse_int(text.substr(colon + 1), "particle");
-  if (first >= last) throw PlotError(fmt::format("'{}': A must be less than B", range));
+  if (first >= last)
+    throw PlotError(fmt::format("'{}': A must be less than B", quoting::printable(range)));
   return {first, last};
 }
 

@@ -3,6 +3,8 @@
 #include <set>
 #include <string>
 
+#include "quoting/printable.hpp"
+
 namespace solwave::arith {
 
 namespace {
@@ -14,23 +16,8 @@ const ArithmeticModel& default_model() {
   return model;
 }
 
-// Text of the spec as a message quotes it: a byte that is not printable
-// ASCII as \xNN.
-std::string quoted(std::string_view text) {
-  static const char* hex = "0123456789abcdef";
-  std::string out = "\"";
-  for (char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) {
-      out += c;
-    } else {
-      out += "\\x";
-      out += hex[byte >> 4];
-      out += hex[byte & 15];
-    }
-  }
-  return out + "\"";
-}
+// Text of the spec as a message quotes it (quoting/printable.hpp).
+std::string quoted(std::string_view text) { return "\"" + quoting::printable(text) + "\""; }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && s.front() == ' ') s.remove_prefix(1);

@@ -1,9 +1,8 @@
 # The solwave command.
-add_executable(solwave main.cpp run_command.cpp deck_input.cpp diagnostics.cpp output_file.cpp
-  blowup_watch.cpp plot_command.cpp analyze_command.cpp check_command.cpp punch_command.cpp
+add_executable(solwave main.cpp run_command.cpp blowup_watch.cpp plot_command.cpp analyze_command.cpp check_command.cpp punch_command.cpp
   diff_command.cpp card_media_options.cpp cards_command.cpp command_options.cpp)
-target_link_libraries(solwave PRIVATE solwave_literal solwave_deck solwave_analysis CLI11::CLI11
-  fmt::fmt)
+target_link_libraries(solwave PRIVATE solwave_command_io solwave_literal solwave_deck
+  solwave_analysis CLI11::CLI11 fmt::fmt)
 target_link_libraries(solwave PRIVATE solwave_tools)
 target_link_libraries(solwave PRIVATE solwave_cards)
 target_sources(solwave PRIVATE animate_command.cpp)

@@ -16,42 +16,48 @@
 #include "analysis/plot_request.hpp"
 #include "analysis/timeline.hpp"
 #include "cli/card_media_options.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
-#include "cli/output_file.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
+#include "command_io/output_file.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::diagnose;
+using command_io::diagnostic_stream;
+using command_io::OutputFile;
+using command_io::OutputFileError;
 
 // The output of plot, analyze and animate: opened (and refused when it is
 // the input itself) before the input is read, written whole at the end;
 // a command that fails leaves an existing FILE as it was (output_file.hpp).
 // false after a message.
 inline bool open_output(std::optional<OutputFile>& out, const std::string& path,
-                        const std::string& input, const std::string& what) {
+                        const std::string& input, const std::string& what,
+                        command_io::Records records = command_io::Records::lines) {
   try {
-    out.emplace(path, std::vector<std::string>{input}, what);
+    out.emplace(path, std::vector<std::string>{input}, what, records);
     return true;
   } catch (const OutputFileError& error) {
-    diagnose("{}: error: {}", fio::printable(error.where()), error.what());
+    diagnose("{}: error: {}", error.where(), error.what());
     return false;
   }
 }
 
-// Writes bytes to out and closes it. Returns 0, or 2 after a message.
+// Writes bytes to out, whole records, and closes it. Returns 0, or 2 after
+// a message.
 inline int write_output(OutputFile& out, std::string_view bytes) {
   try {
-    if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size() ||
-        std::fflush(out.file()) != 0) {
-      const int error = errno;
-      out.close(false);
-      diagnose("{}: error: cannot write: {}", fio::printable(out.name()), std::strerror(error));
-      return 2;
-    }
+    // A failed write is told by close(), which has taken it back to the
+    // last whole record (or, for a document, to nothing).
+    std::fwrite(bytes.data(), 1, bytes.size(), out.file());
     out.close(true);
   } catch (const OutputFileError& error) {
-    diagnose("{}: error: {}", fio::printable(error.where()), error.what());
+    diagnose("{}: error: {}", error.where(), error.what());
     return 2;
   }
   return 0;
@@ -64,7 +70,7 @@ inline int write_output(OutputFile& out, std::string_view bytes) {
 template <class Finish>
 int stream_input(const std::string& path, const analysis::FeedOptions& options,
                  analysis::RunSink& sink, Finish&& finish) {
-  const std::string shown = path == "-" ? "<stdin>" : fio::printable(path);
+  const std::string shown = command_io::input_name(path);
   std::optional<DeckInput> input;
   try {
     input.emplace(path);
@@ -81,7 +87,7 @@ int stream_input(const std::string& path, const analysis::FeedOptions& options,
   } catch (const fio::DeckError& error) {
     diagnose("{}", explain_card_error(error));
   } catch (const printout::PrintoutError& error) {
-    diagnose("{}", fio::printable(error.what()));
+    diagnose("{}", error.what());
   } catch (const DeckReadError& error) {
     diagnose("{}: error: cannot read: {}", shown, error.what());
   } catch (const analysis::PlotError& error) {

@@ -24,6 +24,9 @@
 
 namespace solwave::cli {
 
+using command_io::diagnose;
+using command_io::OutputFile;
+
 namespace {
 
 struct AnalyzeOptions {
@@ -69,7 +72,7 @@ std::string run_list(const std::vector<int>& runs) {
 }
 
 int analyze_command(const AnalyzeOptions& options) {
-  const std::string shown = options.input == "-" ? "<stdin>" : fio::printable(options.input);
+  const std::string shown = command_io::input_name(options.input);
   const analysis::Figure* figure =
       options.figure ? analysis::find_figure(*options.figure) : nullptr;
   std::vector<int> timesteps;
@@ -77,7 +80,7 @@ int analyze_command(const AnalyzeOptions& options) {
     if (figure) timesteps = figure->timesteps;
     else if (!options.timesteps.empty()) timesteps = analysis::parse_timesteps(options.timesteps);
   } catch (const analysis::PlotError& error) {
-    diagnose("{}: error: {}", shown, fio::printable(error.what()));
+    diagnose("{}: error: {}", shown, error.what());
     return 2;
   }
   RunChoice choice(options, figure);

@@ -18,12 +18,15 @@
 #include "cli/analysis_input.hpp"
 #include "cli/command_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/diagnostics.hpp"
 #include "cli/option_checks.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::diagnose;
+using command_io::OutputFile;
 
 namespace {
 
@@ -146,7 +149,8 @@ analysis::Animation make_animation(const analysis::Series& series, const Animate
 int animate_command(const AnimateOptions& options) {
   const std::string name = options.input == "-" ? "<stdin>" : options.input;
   std::optional<OutputFile> out;
-  if (!open_output(out, options.output, options.input, "the page")) return 2;
+  if (!open_output(out, options.output, options.input, "the page", command_io::Records::document))
+    return 2;
   // The page holds every frame it plays, so the input is kept whole: as
   // much memory as the page's frames take.
   analysis::SeriesCollector collector;

@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <cstring>
 
-#include "cli/diagnostics.hpp"
+#include "command_io/diagnostics.hpp"
 #include "fortran_io/deck_error.hpp"
 
 namespace solwave::cli {
+
+using command_io::diagnose;
 namespace {
 
 // A value F10.5 printed as a number holds only digits, a sign, a point and

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iterator>
 #include <memory>
@@ -13,6 +14,9 @@
 #include "tools/deck_punch.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::diagnose;
 
 namespace {
 
@@ -185,16 +189,23 @@ std::ostream& card_media_annotated(std::ostream& to) {
   return stream;
 }
 
-std::string punch_media(const std::string& text_deck, const std::string& name) {
+std::vector<std::string> punch_media(const std::string& text_deck, const std::string& name) {
   const cards::Format format = punch_format();
-  if (format == cards::Format::text) return text_deck;
+  std::vector<std::string> out;
+  if (format == cards::Format::text) {
+    for (std::size_t start = 0; start < text_deck.size();) {
+      const std::size_t end = std::min(text_deck.find('\n', start), text_deck.size() - 1) + 1;
+      out.push_back(text_deck.substr(start, end - start));
+      start = end;
+    }
+    return out;
+  }
   std::istringstream in(text_deck);
   fio::CardReader reader(in, name, fio::BlankMode::null);
-  std::string out;
   try {
     while (std::optional<std::string> card = reader.next_card())
-      out += cards::encode_card(format, card_media_choice().keypunch, *card, name,
-                                reader.cards_read());
+      out.push_back(cards::encode_card(format, card_media_choice().keypunch, *card, name,
+                                       reader.cards_read()));
   } catch (const fio::DeckError& error) {
     throw tools::PunchError(fmt::format("{}:{}:{}", error.deck(), error.card(), error.column()),
                             error.message());

@@ -14,14 +14,18 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "cards/card_media.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckReadError;
 
 struct CardMediaChoice {
   cards::Format format = cards::Format::automatic;
@@ -50,8 +54,9 @@ std::string explain_card_error(const fio::DeckError& error);
 // or EBCDIC, the punches of the column it names.
 std::ostream& card_media_annotated(std::ostream& to);
 
-// The text deck punch made, on the medium of --cards; throws
+// The text deck punch made, on the medium of --cards, a record a card (a
+// line of text, or a card's bytes on a binary medium); throws
 // tools::PunchError when a character has no code on it.
-std::string punch_media(const std::string& text_deck, const std::string& name);
+std::vector<std::string> punch_media(const std::string& text_deck, const std::string& name);
 
 }  // namespace solwave::cli

@@ -23,13 +23,21 @@
 #include "cli/choice.hpp"
 #include "cli/command_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
-#include "cli/output_file.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
+#include "command_io/output_file.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "fortran_io/card_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::diagnose;
+using command_io::exit_status;
+using command_io::OutputFile;
+using command_io::OutputFileError;
 
 namespace {
 
@@ -46,17 +54,20 @@ struct CardsOptions {
 // reported once.
 class Output {
  public:
-  Output(const std::string& path, const std::string& input, const std::string& what) {
+  Output(const std::string& path, const std::string& input, const std::string& what,
+         command_io::Records records = command_io::Records::lines) {
     try {
-      file_.emplace(path, std::vector<std::string>{input}, what);
+      file_.emplace(path, std::vector<std::string>{input}, what, records);
     } catch (const OutputFileError& error) {
       where_ = error.where();
       error_ = error.what();
     }
   }
   bool ok() const { return error_.empty() && file_ && file_->error() == 0; }
+  // bytes end a record: a card on its medium (160 bytes of column binary
+  // hold no line end), or the picture whole.
   void write(std::string_view bytes) {
-    if (ok()) std::fwrite(bytes.data(), 1, bytes.size(), file_->file());
+    if (ok()) file_->write_record(bytes);
   }
   // Closes the file; complete false: the command failed, and a file nothing
   // was written to is left as it was. 0, or 2 after a message.
@@ -70,7 +81,7 @@ class Output {
       }
     }
     if (error_.empty()) return 0;
-    diagnose("{}: error: {}", fio::printable(where_), error_);
+    diagnose("{}: error: {}", where_, error_);
     return 2;
   }
 
@@ -83,7 +94,7 @@ class Output {
 // after a message.
 template <class Each>
 int for_each_card(const std::string& path, fio::BlankMode blank, Each&& each) {
-  const std::string name = path == "-" ? "<stdin>" : path;
+  const std::string name = command_io::input_name(path);
   try {
     DeckInput deck(path);
     fio::CardReader reader(card_media_stream(deck), deck.name(), blank);
@@ -116,7 +127,7 @@ int convert_command(const CardsOptions& options) {
 
 int show_command(const CardsOptions& options) {
   // Refused before the deck is read when it is the deck itself.
-  Output out(options.output, options.deck, "the picture");
+  Output out(options.output, options.deck, "the picture", command_io::Records::document);
   if (!out.ok()) return out.finish(false);
   std::string text;
   std::string name;

@@ -13,12 +13,23 @@
 #include "cli/card_media_options.hpp"
 #include "cli/choice.hpp"
 #include "cli/commands.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
+#include "command_io/output_file.hpp"
+#include "command_io/output_stream.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "tools/deck_check.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::diagnose;
+using command_io::diagnostic_stream;
+using command_io::OutputFile;
+using command_io::OutputFileError;
+using command_io::OutputStream;
 
 namespace {
 
@@ -33,27 +44,45 @@ int check_command(const CheckCommandOptions& options) {
   try {
     deck.emplace(options.deck);
   } catch (const DeckOpenError& error) {
-    diagnose("{}:0:0: error: {}", fio::printable(options.deck == "-" ? "<stdin>" : options.deck),
-             error.what());
+    diagnose("{}:0:0: error: {}", command_io::input_name(options.deck), error.what());
     return 2;
   }
   tools::CheckOptions check = options.check;
   check.listing = !options.quiet;
+  // The listing through the output layer: never into the deck itself
+  // (`check d.deck >> d.deck`), a write error told in the system's words.
+  std::optional<OutputFile> listing_file;
   try {
-    const tools::CheckResult result =
-        tools::check_deck(card_media_stream(*deck), deck->name(), check, std::cout,
-                          card_media_annotated(diagnostic_stream()));
-    diagnostic_stream().flush();
-    if (!std::cout.flush()) {
-      diagnose("<stdout>: error: cannot write the listing: {}", std::strerror(errno));
-      return 2;
-    }
-    return result.status();
-  } catch (const DeckReadError& error) {
-    std::cout.flush();
-    diagnose("{}: error: cannot read the deck: {}", fio::printable(deck->name()), error.what());
+    if (check.listing) listing_file.emplace("-", std::vector{options.deck}, "the listing");
+  } catch (const OutputFileError& error) {
+    diagnose("{}: error: {}", error.where(), error.what());
     return 2;
   }
+  std::optional<OutputStream> listing_stream;
+  std::ostream null_stream(nullptr);
+  if (listing_file) listing_stream.emplace(*listing_file);
+  std::ostream& listing =
+      listing_stream ? static_cast<std::ostream&>(*listing_stream) : null_stream;
+  int status = 2;
+  try {
+    const tools::CheckResult result =
+        tools::check_deck(card_media_stream(*deck), deck->name(), check, listing,
+                          card_media_annotated(diagnostic_stream()));
+    diagnostic_stream().flush();
+    status = result.status();
+  } catch (const DeckReadError& error) {
+    listing.flush();
+    diagnose("{}: error: cannot read the deck: {}", deck->name(), error.what());
+  }
+  if (listing_stream) {
+    try {
+      listing_stream->close(true);
+    } catch (const OutputFileError& error) {
+      diagnose("{}: error: {}", error.where(), error.what());
+      return 2;
+    }
+  }
+  return status;
 }
 
 }  // namespace

@@ -3,28 +3,34 @@
 // Exit 0 the same, 1 they differ, 2 trouble.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
+#include "command_io/output_file.hpp"
+#include "command_io/output_stream.hpp"
 #include "cli/option_checks.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_stream.hpp"
 #include "tools/printout_diff.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::diagnose;
+using command_io::exit_status;
+using command_io::OutputFile;
+using command_io::OutputFileError;
+using command_io::OutputStream;
 
 namespace {
 
@@ -33,17 +39,6 @@ struct DiffCommandOptions {
   tools::DiffOptions diff;
   bool quiet = false;
 };
-
-std::string shown_name(const std::string& path) {
-  return fio::printable(path == "-" ? "<stdin>" : path);
-}
-
-// Whether the file at path (or standard input, "-") is the file out names.
-bool same_file(const std::string& path, const struct stat& out) {
-  struct stat in {};
-  const int result = path == "-" ? ::fstat(STDIN_FILENO, &in) : ::stat(path.c_str(), &in);
-  return result == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino;
-}
 
 // --run R or A:B into the options; false after a message.
 bool parse_runs(const std::string& text, tools::DiffOptions& diff) {
@@ -74,16 +69,20 @@ int diff_command(const DiffCommandOptions& options) {
   tools::DiffOptions diff = options.diff;
   if (!parse_runs(options.run, diff)) return 2;
 
-  // An output that is an input is refused before anything is opened for
-  // writing, so that the input is left as it was.
-  if (!options.csv.empty()) {
-    struct stat out {};
-    if (::stat(options.csv.c_str(), &out) == 0 &&
-        (same_file(options.a, out) || same_file(options.b, out))) {
-      diagnose("{}: error: cannot write the differences there: it is also an input",
-               fio::printable(options.csv));
-      return 2;
-    }
+  // Both outputs through the output layer (output_file.hpp): refused when
+  // an input, locked, and the CSV left as it was until its first row (or
+  // the diff's end): a diff that fails first does not empty it. --csv -
+  // is standard output, and the report is then left out.
+  const bool csv_on_stdout = options.csv == "-";
+  const bool report_wanted = !options.quiet && !csv_on_stdout;
+  std::optional<OutputFile> report_file, csv_file;
+  try {
+    if (report_wanted) report_file.emplace("-", std::vector{options.a, options.b}, "the report");
+    if (!options.csv.empty())
+      csv_file.emplace(options.csv, std::vector{options.a, options.b}, "the differences");
+  } catch (const OutputFileError& error) {
+    diagnose("{}: error: {}", error.where(), error.what());
+    return 2;
   }
 
   std::optional<DeckInput> a, b;
@@ -99,57 +98,45 @@ int diff_command(const DiffCommandOptions& options) {
           message.replace(at, std::strlen(word),
                           std::strcmp(word, "the deck") == 0 ? "the printout" : "a printout");
       }
-      diagnose("{}: error: {}", shown_name(*path), message);
+      diagnose("{}: error: {}", command_io::input_name(*path), message);
       return 2;
     }
   }
 
-  std::ofstream csv;
-  if (!options.csv.empty()) {
-    csv.open(options.csv, std::ios::binary | std::ios::trunc);
-    if (!csv) {
-      diagnose("{}: error: cannot write the differences: {}", fio::printable(options.csv),
-               std::strerror(errno));
-      return 2;
-    }
-    csv << tools::kDiffCsvHeader << '\n';
-    diff.csv = &csv;
+  std::optional<OutputStream> csv, report_stream;
+  if (csv_file) {
+    csv.emplace(*csv_file, std::string(tools::kDiffCsvHeader) + "\n");
+    diff.csv = &*csv;
   }
+  if (report_file) report_stream.emplace(*report_file);
+  std::ostream null_stream(nullptr);
+  std::ostream& report = report_stream ? static_cast<std::ostream&>(*report_stream) : null_stream;
 
   printout::PrintoutStream sa(a->stream(), a->name()), sb(b->stream(), b->name());
-  std::ostream null_stream(nullptr);
-  std::ostream& report = options.quiet ? null_stream : std::cout;
   bool same = false;
+  bool compared = false;
   try {
     same = tools::diff_printouts(sa, sb, diff, report);
+    compared = true;
   } catch (const printout::PrintoutError& error) {
     diagnose("{}", error.what());
-    return 2;
   } catch (const tools::DiffError& error) {
-    diagnose("{}: error: {}", fio::printable(error.where()), error.what());
-    return 2;
+    diagnose("{}: error: {}", error.where(), error.what());
   } catch (const DeckReadError& error) {
     diagnose("error: cannot read a printout: {}", error.what());
-    return 2;
   }
-  if (!options.quiet) {
-    errno = 0;
-    std::cout.flush();
-    const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
-    if (failed) {
-      diagnose("<stdout>: error: cannot write the report: {}",
-               errno ? std::strerror(errno) : "write error");
-      return 2;
+  // Each output closed, its write error told once (the system's words).
+  bool written = true;
+  for (OutputStream* stream : {report_stream ? &*report_stream : nullptr, csv ? &*csv : nullptr}) {
+    if (!stream) continue;
+    try {
+      stream->close(compared);
+    } catch (const OutputFileError& error) {
+      diagnose("{}: error: {}", error.where(), error.what());
+      written = false;
     }
   }
-  if (csv.is_open()) {
-    csv.close();
-    if (!csv) {
-      diagnose("{}: error: cannot write the differences: {}", fio::printable(options.csv),
-               errno ? std::strerror(errno) : "write error");
-      return 2;
-    }
-  }
+  if (!compared || !written) return 2;
   return exit_status(same ? 0 : 1);
 }
 
@@ -176,7 +163,7 @@ void add_diff_command(CLI::App& app, int& status) {
   diff->add_option("--csv", options->csv,
                    "write every differing value to FILE as CSV "
                    "(run_a,run_b,table,timestep,particle,a,b,difference); an existing FILE is "
-                   "overwritten, an input refused")
+                   "overwritten, an input refused; - is standard output, instead of the report")
       ->option_text("FILE");
   diff->add_flag("-q,--quiet", options->quiet, "print nothing; only the exit status tells");
   diff->footer(

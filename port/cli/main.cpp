@@ -19,7 +19,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/diagnostics.hpp"
+#include "quoting/printable.hpp"
 
 namespace {
 
@@ -51,6 +52,21 @@ bool looks_like_a_command(const std::string& word) {
   if (word.empty() || word.find_first_of("./") != std::string::npos || word[0] == '-') return false;
   struct stat status {};
   return ::stat(word.c_str(), &status) != 0 && errno == ENOENT;
+}
+
+// CLI11's message of a bad command line, each argument it echoes quoted
+// as every message quotes it (quoting/printable.hpp): CLI11 echoes them as
+// they came, control characters and a 100 KB argument whole.
+std::string quote_arguments(std::string message, std::vector<std::string> args) {
+  std::sort(args.begin(), args.end(),
+            [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  for (const std::string& arg : args) {
+    const std::string shown = solwave::quoting::printable(arg);
+    if (arg.empty() || shown == arg) continue;
+    for (std::size_t at = 0; (at = message.find(arg, at)) != std::string::npos; at += shown.size())
+      message.replace(at, arg.size(), shown);
+  }
+  return message;
 }
 
 int run(int argc, char** argv) {
@@ -86,8 +102,9 @@ int run(int argc, char** argv) {
     if (args.size() == 1) return print(app.help()) ? 0 : 2;
     if (args.size() == 2 && is_command(args[1]))
       return print(app.get_subcommand(args[1])->help("solwave")) ? 0 : 2;
-    solwave::cli::diagnose("error: 'help' takes one command, one of {} (see 'solwave --help')",
-                           fmt::join(names, ", "));
+    solwave::command_io::diagnose(
+        "error: 'help' takes one command, one of {} (see 'solwave --help')",
+        fmt::join(names, ", "));
     return 2;
   }
 
@@ -103,9 +120,10 @@ int run(int argc, char** argv) {
       const std::size_t d = distance(word, name);
       if (d < best) best = d, nearest = name;
     }
-    solwave::cli::diagnose(
+    solwave::command_io::diagnose(
         "error: '{}' is not a solwave command, nor a deck{} (commands: {}; see 'solwave --help')",
-        word, nearest.empty() ? "" : "; did you mean '" + nearest + "'?", fmt::join(names, ", "));
+        solwave::quoting::printable(word),
+        nearest.empty() ? "" : "; did you mean '" + nearest + "'?", fmt::join(names, ", "));
     return 2;
   }
   if (args.empty() || !names_command) args.insert(args.begin(), "run");
@@ -122,7 +140,13 @@ int run(int argc, char** argv) {
       app.exit(error, out, err);
       return print(out.str()) ? 0 : 2;
     }
-    solwave::cli::diagnose("error: {} (see 'solwave {} --help')", error.what(), command);
+    std::vector<std::string> given(argv + 1, argv + argc);
+    for (const std::string& arg : std::vector<std::string>(given))
+      if (const std::size_t equals = arg.find('='); equals != std::string::npos)
+        given.push_back(arg.substr(equals + 1));  // --option=value: CLI11 echoes the value
+    solwave::command_io::diagnose("error: {} (see 'solwave {} --help')",
+                                  quote_arguments(error.what(), given),
+                                  solwave::quoting::printable(command));
     return 2;
   }
   return status;
@@ -137,8 +161,8 @@ int main(int argc, char** argv) {
   try {
     status = run(argc, argv);
   } catch (const std::bad_alloc&) {
-    solwave::cli::diagnose_line("error: out of memory");
+    solwave::command_io::diagnose_line("error: out of memory");
     status = 2;
   }
-  return solwave::cli::exit_status(status);
+  return solwave::command_io::exit_status(status);
 }

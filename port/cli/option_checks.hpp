@@ -9,6 +9,8 @@
 #include <cmath>
 #include <string>
 
+#include "quoting/printable.hpp"
+
 namespace solwave::cli {
 
 // A whole number from low to high (high 0: no upper bound); what says what
@@ -23,7 +25,8 @@ inline CLI::Validator whole_number(long low, long high, const std::string& what)
         std::string range = high == 0
                                 ? "from " + std::to_string(low)
                                 : "from " + std::to_string(low) + " to " + std::to_string(high);
-        return "\"" + text + "\" is not allowed: " + what + " is a whole number " + range;
+        return "\"" + quoting::printable(text) + "\" is not allowed: " + what +
+               " is a whole number " + range;
       },
       "", "");
 }
@@ -36,7 +39,8 @@ inline CLI::Validator non_negative_real(const std::string& what) {
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
         const bool number = error == std::errc() && end == text.data() + text.size();
         if (number && std::isfinite(value) && value >= 0) return {};
-        return "\"" + text + "\" is not allowed: " + what + " is a finite number of 0 or more";
+        return "\"" + quoting::printable(text) + "\" is not allowed: " + what +
+               " is a finite number of 0 or more";
       },
       "", "");
 }
@@ -53,7 +57,8 @@ inline CLI::Validator positive_real(const std::string& what) {
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
         const bool number = error == std::errc() && end == text.data() + text.size();
         if (number && std::isfinite(value) && value > 0) return {};
-        return "\"" + text + "\" is not allowed: " + what + " is a finite number above 0";
+        return "\"" + quoting::printable(text) + "\" is not allowed: " + what +
+               " is a finite number above 0";
       },
       "", "");
 }

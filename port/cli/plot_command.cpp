@@ -20,6 +20,9 @@
 
 namespace solwave::cli {
 
+using command_io::diagnose;
+using command_io::OutputFile;
+
 namespace {
 
 struct PlotOptions {
@@ -41,7 +44,7 @@ int plot_command(const PlotOptions& options) {
   request.run = options.run;
   request.overlay = options.overlay;
   request.style = options.style;
-  const std::string shown = options.input == "-" ? "<stdin>" : fio::printable(options.input);
+  const std::string shown = command_io::input_name(options.input);
   std::optional<analysis::PlotBuilder> builder;
   try {
     if (!options.timesteps.empty())
@@ -54,14 +57,15 @@ int plot_command(const PlotOptions& options) {
     builder.emplace(request,
                     [&](const std::string& text) { diagnose("{}: warning: {}", shown, text); });
   } catch (const analysis::PlotError& error) {
-    diagnose("{}: error: {}", shown, fio::printable(error.what()));
+    diagnose("{}: error: {}", shown, error.what());
     return 2;
   }
   // The figure's format: --format, else -o's extension, else SVG.
   const analysis::FigureFormat format = options.format.value_or(
       analysis::format_from_extension(options.output).value_or(analysis::FigureFormat::svg));
   std::optional<OutputFile> out;
-  if (!open_output(out, options.output, options.input, "the figure")) return 2;
+  if (!open_output(out, options.output, options.input, "the figure", command_io::Records::document))
+    return 2;
   analysis::FeedOptions feed;
   feed.dx = options.dx;
   feed.dt = options.dt;

@@ -6,16 +6,14 @@
 //   2  refused, nothing written and an existing FILE untouched: a value that
 //      does not fit its field, a bad spec, a deck check calls an error
 //      (IPRINT = 0), an -o that is also the spec, or a failed write.
-// FILE is written as a temporary file in its directory and renamed over
-// FILE only when whole, so that a reader never sees half a deck.
+// FILE is written through the output layer of every command
+// (command_io/output_file.hpp): refused when it is the spec, locked, left
+// as it was until the deck is whole in memory and checked, then written in
+// place a card at a time; a write that fails leaves whole cards only.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -26,13 +24,22 @@
 #include "cli/card_media_options.hpp"
 #include "cli/command_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
+#include "command_io/output_file.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "tools/deck_check.hpp"
 #include "tools/deck_punch.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::diagnose;
+using command_io::diagnostic_stream;
+using command_io::OutputFile;
+using command_io::OutputFileError;
 
 namespace {
 
@@ -49,8 +56,9 @@ struct PunchOptions {
   std::string list_error;  // a --left or --right argument with an empty value
 };
 
+// where: a place as messages name it (quoted where it came from).
 int fail(const std::string& where, const std::string& message) {
-  diagnose("{}: error: {}", fio::printable(where.empty() ? "punch" : where), message);
+  diagnose("{}: error: {}", where.empty() ? "punch" : where, message);
   return 2;
 }
 
@@ -87,8 +95,9 @@ bool read_spec_text(const std::string& path, std::string& text, int& status) {
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
       text.append(buffer, static_cast<std::size_t>(in.gcount()));
       if (text.size() > kSpecLimit) {
-        status = fail(path, fmt::format("the spec is larger than {} bytes: not a punch spec",
-                                        kSpecLimit));
+        status =
+            fail(command_io::input_name(path),
+                 fmt::format("the spec is larger than {} bytes: not a punch spec", kSpecLimit));
         return false;
       }
     }
@@ -100,106 +109,52 @@ bool read_spec_text(const std::string& path, std::string& text, int& status) {
     const std::string cards = "a file of cards";
     if (std::size_t at = message.find(cards); at != std::string::npos)
       message.replace(at, cards.size(), "a spec file");
-    status = fail(path, message);
+    status = fail(command_io::input_name(path), message);
     return false;
   } catch (const DeckReadError& error) {
-    status = fail(path, fmt::format("cannot read the spec: {}", error.what()));
+    status =
+        fail(command_io::input_name(path), fmt::format("cannot read the spec: {}", error.what()));
     return false;
   }
   return true;
 }
 
-// Writes the deck to given through a temporary file renamed into place.
-// A symbolic link is followed, as opening it for writing would: the file
-// it names is replaced, the link kept.
-bool write_file(const std::string& given, const std::string& deck) {
-  std::string path = given;
-  if (char* resolved = ::realpath(given.c_str(), nullptr)) {
-    path = resolved;
-    std::free(resolved);
-  }
-  struct stat existing {};
-  if (::stat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
-    // A device or a FIFO (/dev/full, a pipe) is written in place: renaming
-    // a file over it would replace the device itself.
-    std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) {
-      fail(given, fmt::format("cannot open for writing: {}", std::strerror(errno)));
-      return false;
-    }
-    const bool written = std::fwrite(deck.data(), 1, deck.size(), out) == deck.size();
-    const bool flushed = std::fflush(out) == 0;
-    const int error = errno;
-    const bool closed = std::fclose(out) == 0;
-    if (written && flushed && closed) return true;
-    fail(given, fmt::format("cannot write the deck: {}", std::strerror(error)));
+// Writes the deck's records to out and closes it; false after a message.
+bool write_deck(OutputFile& out, const std::vector<std::string>& records) {
+  try {
+    for (const std::string& record : records)
+      if (!out.write_record(record)) break;
+    out.close(true);
+    return true;
+  } catch (const OutputFileError& error) {
+    fail(error.where(), error.what());
     return false;
   }
-  const std::size_t slash = path.rfind('/');
-  const std::string directory = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  std::string temporary =
-      (slash == std::string::npos ? std::string() : directory) + ".solwave-punch-XXXXXX";
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) {
-    fail(given, fmt::format("cannot write the deck: cannot make a temporary file in {}: {}",
-                            fio::printable(directory), std::strerror(errno)));
-    return false;
-  }
-  // mkstemp makes it 0600; a deck is a file like any other.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, ::stat(path.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0666 & ~mask);
-  std::size_t done = 0;
-  int error = 0;
-  while (done < deck.size()) {
-    const ssize_t n = ::write(fd, deck.data() + done, deck.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = n < 0 ? errno : ENOSPC;
-      break;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (!error && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
-  if (::close(fd) != 0 && !error) error = errno;
-  if (!error && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-  if (error) {
-    ::unlink(temporary.c_str());
-    fail(given, fmt::format("cannot write the deck: {}; {} is left as it was", std::strerror(error),
-                            fio::printable(given)));
-    return false;
-  }
-  return true;
-}
-
-bool write_stdout(const std::string& deck) {
-  const bool written = std::fwrite(deck.data(), 1, deck.size(), stdout) == deck.size();
-  if (written && std::fflush(stdout) == 0) return true;
-  fail("<stdout>", fmt::format("cannot write the deck: {}", std::strerror(errno)));
-  return false;
 }
 
 int punch_command(PunchOptions& options) {
   if (!options.list_error.empty()) return fail("punch", options.list_error);
   tools::DeckSpec spec;
-  const std::string name = options.output == "-" ? "<stdout>" : options.output;
+  if (!options.spec.empty() && options.values_given)
+    return fail("punch", "give the values in the spec file or as options, not both");
+  // Opened (not emptied) and refused when it is the spec, by any path and
+  // on standard output too, before anything is read or written.
+  std::optional<OutputFile> out;
+  try {
+    out.emplace(options.output,
+                options.spec.empty() ? std::vector<std::string>{}
+                                     : std::vector<std::string>{options.spec},
+                "the deck");
+  } catch (const OutputFileError& error) {
+    return fail(error.where(), error.what());
+  }
+  const std::string& name = out->name();
   try {
     if (!options.spec.empty()) {
-      if (options.values_given)
-        return fail("punch", "give the values in the spec file or as options, not both");
-      // -o naming the spec: refused before anything is read or written.
-      struct stat in {
-      }, out{};
-      if (options.output != "-" && options.spec != "-" && ::stat(options.spec.c_str(), &in) == 0 &&
-          ::stat(options.output.c_str(), &out) == 0 && in.st_dev == out.st_dev &&
-          in.st_ino == out.st_ino)
-        return fail(options.output,
-                    fmt::format("{} is also an input (the spec); write the deck to another file",
-                                fio::printable(options.output)));
       std::string text;
       int status = 0;
       if (!read_spec_text(options.spec, text, status)) return status;
-      spec = tools::read_spec(text, options.spec == "-" ? "<stdin>" : options.spec);
+      spec = tools::read_spec(text, command_io::input_name(options.spec));
     } else {
       spec = options.deck;
       spec.runs.push_back(options.run);
@@ -222,12 +177,10 @@ int punch_command(PunchOptions& options) {
                             : fmt::format("the deck is refused: solwave run would stop at the "
                                           "error above; nothing is written, and {} is left as "
                                           "it was",
-                                          fio::printable(options.output)));
+                                          name));
     }
     // --cards: the deck on its medium (text unless asked otherwise).
-    const std::string media = punch_media(deck, name);
-    if (!(options.output == "-" ? write_stdout(media) : write_file(options.output, media)))
-      return 2;
+    if (!write_deck(*out, punch_media(deck, name))) return 2;
     diagnostic_stream() << diagnostics.str() << std::flush;
     return result.status();
   } catch (const tools::PunchError& error) {

@@ -22,10 +22,11 @@
 #include "cli/blowup_watch.hpp"
 #include "cli/choice.hpp"
 #include "cli/commands.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
 #include "cli/option_checks.hpp"
-#include "cli/output_file.hpp"
+#include "command_io/output_file.hpp"
+#include "command_io/signals.hpp"
 #include "fortran_io/card_reader.hpp"
 #include "fortran_io/carriage.hpp"
 #include "fortran_io/deck_error.hpp"
@@ -36,6 +37,19 @@
 #include "core/worker_pool.hpp"
 
 namespace solwave::cli {
+
+using command_io::catch_termination_signals;
+using command_io::DeckInput;
+using command_io::DeckOpenError;
+using command_io::DeckReadError;
+using command_io::DeckWaiter;
+using command_io::diagnose;
+using command_io::diagnostic_stream;
+using command_io::die_of_termination_signal;
+using command_io::OutputFile;
+using command_io::OutputFileError;
+using command_io::set_safe_to_die;
+using command_io::termination_signal;
 namespace {
 
 // Exit status of an internal error: a bug, not bad input (sysexits.h's
@@ -169,7 +183,7 @@ int run_command(const RunOptions& options) {
     deck.emplace(options.deck);
   } catch (const DeckOpenError& error) {
     // Card 0: no card was read.
-    return fail((options.deck == "-" ? "<stdin>" : options.deck) + ":0:0", error.what());
+    return fail(command_io::input_name(options.deck) + ":0:0", error.what());
   }
 
   // Refused here, before anything is written, when it is the deck itself.

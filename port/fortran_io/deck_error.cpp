@@ -15,14 +15,4 @@ DeckError::DeckError(std::string deck, int card, int column, std::string message
       column_(column),
       message_(std::move(message)) {}
 
-std::string printable(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f && c != '\\') out += c;
-    else out += fmt::format("\\x{:02x}", byte);
-  }
-  return out;
-}
-
 }  // namespace solwave::fio

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "quoting/printable.hpp"
+
 namespace solwave::fio {
 
 class DeckError : public std::runtime_error {
@@ -25,9 +27,8 @@ class DeckError : public std::runtime_error {
   std::string message_;
 };
 
-// Card text as a message may quote it: a byte that is not printable ASCII
-// (a NUL, a byte of a binary file) and the backslash as \xNN, so that the
-// message is one line that prints, and what() is not cut short at a NUL.
-std::string printable(std::string_view text);
+// Card text as a message quotes it (quoting/printable.hpp), by the name
+// the runtime's callers use.
+using quoting::printable;
 
 }  // namespace solwave::fio

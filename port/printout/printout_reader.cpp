@@ -12,8 +12,7 @@
 namespace solwave::printout {
 
 PrintoutError::PrintoutError(const std::string& name, int line, const std::string& message)
-    : std::runtime_error(fmt::format("{}:{}: error: {}", fio::printable(name), line, message)),
-      line_(line) {}
+    : std::runtime_error(fmt::format("{}:{}: error: {}", name, line, message)), line_(line) {}
 
 Printout read_printout(std::string_view text, const std::string& name) {
   std::istringstream in{std::string(text)};

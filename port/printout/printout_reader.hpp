@@ -52,7 +52,8 @@ struct Printout {
   std::vector<Run> runs;
 };
 
-// A line that is not part of a printout: "NAME:LINE: error: ...".
+// A line that is not part of a printout: "NAME:LINE: error: ...", NAME as
+// messages name the input (the caller quotes it: quoting/printable.hpp).
 class PrintoutError : public std::runtime_error {
  public:
   PrintoutError(const std::string& name, int line, const std::string& message);

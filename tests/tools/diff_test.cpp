@@ -336,9 +336,9 @@ TEST(DiffCommand, CsvFileAndOutputThatIsAnInput) {
   for (const std::string& target : {copy, link}) {
     const auto refused = solwave("diff --csv " + target + " " + copy + " " + b);
     EXPECT_EQ(refused.status, 2);
-    EXPECT_EQ(refused.err,
-              "solwave: " + target +
-                  ": error: cannot write the differences there: it is also an input\n");
+    EXPECT_EQ(refused.err, "solwave: " + target + ": error: not written: the output " + target +
+                               (target == copy ? "" : " (the same file as " + copy + ")") +
+                               " is also an input\n");
     EXPECT_EQ(read_file(copy), read_file(a));
   }
   const auto stdin_input = solwave("diff --csv " + copy + " " + b + " - < " + copy);

@@ -166,8 +166,8 @@ TEST(PunchCommand, RefusedDecksAreNeverWritten) {
   const Outcome out = solwave("punch --kmax 10 --iprint 0");
   EXPECT_EQ(out.status, 2);
   EXPECT_EQ(out.out, "");
-  // A warning is written, with status 1; a clean deck with 0; no
-  // temporary file is left beside it.
+  // A warning is written, with status 1; a clean deck with 0; the deck is
+  // written in place, no temporary file beside it.
   EXPECT_EQ(solwave("punch --kmax 60 --iprint 4 --dt .006 -o " + path).status, 1);
   EXPECT_NE(read_file(path).find("      .006"), std::string::npos);
   EXPECT_EQ(solwave("punch --kmax 10 --iprint 5 -o " + path).status, 0);
@@ -181,8 +181,8 @@ TEST(PunchCommand, RefusedDecksAreNeverWritten) {
   const std::string other = directory + "/./" + spec.substr(spec.rfind('/') + 1);
   const Outcome same = solwave("punch " + spec + " -o " + other);
   EXPECT_EQ(same.status, 2);
-  EXPECT_EQ(same.err, "solwave: " + other + ": error: " + other +
-                          " is also an input (the spec); write the deck to another file\n");
+  EXPECT_EQ(same.err, "solwave: " + other + ": error: not written: the output " + other +
+                          " (the same file as " + spec + ") is also an input\n");
   EXPECT_EQ(read_file(spec), "kmax: 10\niprint: 5\n");
   unlink(spec.c_str());
   unlink(path.c_str());

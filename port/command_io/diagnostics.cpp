@@ -1,4 +1,4 @@
-#include "cli/diagnostics.hpp"
+#include "command_io/diagnostics.hpp"
 
 #include <unistd.h>
 
@@ -7,10 +7,18 @@
 #include <new>
 #include <streambuf>
 
-namespace solwave::cli {
+#include "quoting/printable.hpp"
+
+namespace solwave::command_io {
 namespace {
 
 bool lost = false;
+std::ostream* flushed_first = nullptr;
+
+void flush_output() {
+  if (flushed_first) flushed_first->flush();
+  std::fflush(stdout);
+}
 
 // Writes all of text to descriptor 2, or remembers that it could not.
 void write_all(std::string_view text) {
@@ -34,7 +42,8 @@ class LineBuffer : public std::streambuf {
     if (c == traits_type::eof()) return traits_type::not_eof(c);
     const char ch = traits_type::to_char_type(c);
     if (line_start_ && ch != '\r') line_.append("solwave: ");
-    line_.push_back(ch);
+    if (ch == '\n' || ch == '\r') line_.push_back(ch);
+    else line_.append(quoting::without_controls(std::string_view(&ch, 1)));
     line_start_ = ch == '\n' || ch == '\r';
     if (ch == '\n') flush_line();
     return c;
@@ -50,7 +59,7 @@ class LineBuffer : public std::streambuf {
 
  private:
   void flush_line() {
-    std::fflush(stdout);
+    flush_output();
     write_all(line_);
     line_.clear();
   }
@@ -61,11 +70,11 @@ class LineBuffer : public std::streambuf {
 }  // namespace
 
 void diagnose_line(std::string_view text) {
-  std::fflush(stdout);
+  flush_output();
   try {
     std::string line;
     line.reserve(text.size() + 10);
-    line.append("solwave: ").append(text).push_back('\n');
+    line.append("solwave: ").append(quoting::without_controls(text)).push_back('\n');
     write_all(line);
   } catch (const std::bad_alloc&) {
     // Out of memory: the same line in three writes, from what is there.
@@ -81,8 +90,10 @@ std::ostream& diagnostic_stream() {
   return stream;
 }
 
+void flush_before_messages(std::ostream* stream) { flushed_first = stream; }
+
 bool diagnostics_lost() { return lost; }
 
 int exit_status(int status) { return lost && (status == 0 || status == 1) ? 2 : status; }
 
-}  // namespace solwave::cli
+}  // namespace solwave::command_io

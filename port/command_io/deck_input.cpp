@@ -1,4 +1,4 @@
-#include "cli/deck_input.hpp"
+#include "command_io/deck_input.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,13 @@
 #include <cerrno>
 #include <cstring>
 
-namespace solwave::cli {
+#include "quoting/printable.hpp"
+
+namespace solwave::command_io {
+
+std::string input_name(const std::string& path) {
+  return path == "-" ? "<stdin>" : quoting::printable(path);
+}
 
 DeckReadError::DeckReadError(int code) : std::runtime_error(std::strerror(code)), code_(code) {}
 
@@ -43,8 +49,7 @@ class DeckInput::Buffer : public std::streambuf {
   std::array<char, 1 << 16> data_;
 };
 
-DeckInput::DeckInput(const std::string& path)
-    : name_(path == "-" ? "<stdin>" : path), stream_(nullptr) {
+DeckInput::DeckInput(const std::string& path) : name_(input_name(path)), stream_(nullptr) {
   if (path == "-") {
     fd_ = STDIN_FILENO;
   } else {
@@ -72,4 +77,4 @@ DeckInput::~DeckInput() {
   if (owns_fd_) ::close(fd_);
 }
 
-}  // namespace solwave::cli
+}  // namespace solwave::command_io

@@ -1,5 +1,8 @@
 // The one way solwave's command writes a message to standard error:
-// "solwave: " and the text, one line. The line is written with write(2)
+// "solwave: " and the text, one line. The text quotes what it did not
+// write with quoting::printable; a control character that reached it
+// unquoted all the same (a library's message) is written as \xNN, so that
+// no message is two lines or sends an escape sequence to a terminal. The line is written with write(2)
 // straight to descriptor 2. A write that fails (a full disk, a closed
 // descriptor) is ignored, never thrown: a diagnostic must not crash the
 // command, and there is nowhere left to report it. It is remembered, and
@@ -14,11 +17,16 @@
 
 #include <fmt/format.h>
 
-namespace solwave::cli {
+namespace solwave::command_io {
 
-// Writes "solwave: TEXT\n". Standard output is flushed first, so that on a
-// terminal every record printed before the message comes before it.
+// Writes "solwave: TEXT\n". Standard output is flushed first (stdio's, and
+// the stream flush_before_messages names), so that on a terminal every
+// record printed before the message comes before it.
 void diagnose_line(std::string_view text);
+
+// The stream (an OutputStream on standard output) to flush before each
+// message; nullptr: none.
+void flush_before_messages(std::ostream* stream);
 
 template <class... Args>
 void diagnose(fmt::format_string<Args...> format, Args&&... args) {
@@ -39,4 +47,4 @@ bool diagnostics_lost();
 // is 0 or 1.
 int exit_status(int status);
 
-}  // namespace solwave::cli
+}  // namespace solwave::command_io

@@ -10,7 +10,11 @@
 #include <streambuf>
 #include <string>
 
-namespace solwave::cli {
+namespace solwave::command_io {
+
+// A path as messages name an input: "<stdin>" for "-", else the path
+// quoted (quoting/printable.hpp).
+std::string input_name(const std::string& path);
 
 // The deck could not be opened, or is not something cards can be read from
 // (a directory). what() is the message, without a place.
@@ -51,7 +55,7 @@ class DeckInput {
   // Reading it throws DeckReadError where a read fails (the stream's
   // exceptions() include badbit, so the error is not taken for the end).
   std::istream& stream() { return stream_; }
-  const std::string& name() const { return name_; }  // "<stdin>" or the path
+  const std::string& name() const { return name_; }  // input_name(path)
   bool regular_file() const { return regular_; }
   void set_waiter(DeckWaiter* waiter);
 
@@ -65,4 +69,4 @@ class DeckInput {
   std::istream stream_;
 };
 
-}  // namespace solwave::cli
+}  // namespace solwave::command_io
