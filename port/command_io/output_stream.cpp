@@ -16,7 +16,7 @@ class OutputStream::Buffer : public std::streambuf {
   }
   // Writes the heading alone, when nothing else came.
   void write_heading() {
-    if (!heading_.empty()) put(nullptr, 0);
+    if (!heading_.empty()) put(nullptr, 0, true);
   }
 
  protected:
@@ -34,8 +34,9 @@ class OutputStream::Buffer : public std::streambuf {
   }
 
  private:
-  void put(const char* data, std::size_t size) {
-    if (size == 0 && heading_.empty()) return;
+  // The heading goes with the first byte, or alone when forced.
+  void put(const char* data, std::size_t size, bool force = false) {
+    if (size == 0 && !force) return;
     if (!heading_.empty()) {
       std::fwrite(heading_.data(), 1, heading_.size(), file_.file());
       heading_.clear();

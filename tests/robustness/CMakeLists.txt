@@ -50,3 +50,10 @@ target_compile_definitions(robustness_run_hardening_test PRIVATE
 if(TARGET legacy_references)
   add_dependencies(robustness_run_hardening_test legacy_references)
 endif()
+# Every command's files through the one output layer, and messages quoted
+# once (output_layer_test.cpp).
+add_solwave_test(robustness_output_layer_test SOURCES output_layer_test.cpp
+  LIBS solwave_test_command)
+add_dependencies(robustness_output_layer_test solwave)
+target_compile_definitions(robustness_output_layer_test PRIVATE
+  SOLWAVE_BINARY="$<TARGET_FILE:solwave>")
