@@ -34,7 +34,7 @@ struct DeckOptions {
 // and JV2 < 1 (V(0,2) does not exist). Warnings (ITEN out of range, N or JV
 // beyond DIMENSION 510), and progress when options.progress, go to warnings
 // as lines "DECK:CARD:COLUMN: warning: MESSAGE"; the command puts its name
-// before each (port/cli/diagnostics.hpp).
+// before each (port/command_io/diagnostics.hpp).
 void run_deck(fio::CardReader& cards, fio::Printer& printer, const DeckOptions& options,
               std::ostream& warnings);
 
