@@ -16,12 +16,15 @@
 #include "cli/analysis_input.hpp"
 #include "cli/command_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/diagnostics.hpp"
 #include "cli/option_checks.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::diagnose;
+using command_io::OutputFile;
 
 namespace {
 
@@ -59,7 +62,8 @@ int animate_command(const AnimateOptions& options) {
     return 2;
   }
   std::optional<OutputFile> out;
-  if (!open_output(out, options.output, options.input, "the page")) return 2;
+  if (!open_output(out, options.output, options.input, "the page", command_io::Records::document))
+    return 2;
   // Only the frames the page holds are kept (animation_builder.hpp).
   analysis::AnimationBuilder builder(request, [&](const std::string& text) {
     diagnose("{}: warning: {}", shown, text);

@@ -14,15 +14,19 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "cards/card_media.hpp"
-#include "cli/deck_input.hpp"
-#include "cli/diagnostics.hpp"
+#include "command_io/deck_input.hpp"
+#include "command_io/diagnostics.hpp"
 #include "fortran_io/card_reader.hpp"
 #include "fortran_io/deck_error.hpp"
 #include "printout/printout_reader.hpp"
 
 namespace solwave::cli {
+
+using command_io::DeckInput;
+using command_io::DeckReadError;
 
 struct CardMediaChoice {
   cards::Format format = cards::Format::automatic;
@@ -57,8 +61,9 @@ std::ostream& card_media_annotated(std::ostream& to);
 // a pipe or a terminal the command would otherwise wait after the STOP.
 void warn_of_cards_after_stop(fio::CardReader& cards);
 
-// The text deck punch made, on the medium of --cards; throws
+// The text deck punch made, on the medium of --cards, a record a card (a
+// line of text, or a card's bytes on a binary medium); throws
 // tools::PunchError when a character has no code on it.
-std::string punch_media(const std::string& text_deck, const std::string& name);
+std::vector<std::string> punch_media(const std::string& text_deck, const std::string& name);
 
 }  // namespace solwave::cli
