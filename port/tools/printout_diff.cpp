@@ -63,7 +63,8 @@ std::string Decimal::text(int decimals) const {
   if (exponent >= 0) return out + digits + std::string(static_cast<std::size_t>(exponent), '0');
   const std::size_t after = static_cast<std::size_t>(-exponent);
   if (digits.size() > after)
-    return out + digits.substr(0, digits.size() - after) + "." + digits.substr(digits.size() - after);
+    return out + digits.substr(0, digits.size() - after) + "." +
+           digits.substr(digits.size() - after);
   return out + "0." + std::string(after - digits.size(), '0') + digits;
 }
 

@@ -11,9 +11,12 @@ add_solwave_test(fio_edit_f_exact_test SOURCES edit_f_exact_test.cpp LIBS solwav
 # printout's digit generator by each path the processor has against the
 # exact path. Minutes to an hour of CPU: labelled exhaustive (and slow), left
 # out of the default workflow's test step, run by `ctest -L exhaustive`.
-add_test(NAME exhaustive_f10_5_record COMMAND bench_exhaustive_f_edit --path record)
-add_test(NAME exhaustive_f10_5_exact COMMAND bench_exhaustive_f_edit)
-set_tests_properties(exhaustive_f10_5_record exhaustive_f10_5_exact PROPERTIES
-  LABELS "exhaustive;slow" TIMEOUT 14400)
+# (Not where bench/ is left out, as in the sanitize build.)
+if(TARGET bench_exhaustive_f_edit)
+  add_test(NAME exhaustive_f10_5_record COMMAND bench_exhaustive_f_edit --path record)
+  add_test(NAME exhaustive_f10_5_exact COMMAND bench_exhaustive_f_edit)
+  set_tests_properties(exhaustive_f10_5_record exhaustive_f10_5_exact PROPERTIES
+    LABELS "exhaustive;slow" TIMEOUT 14400)
+endif()
 # The carriage-control renderer (carriage.hpp), as asa(1) renders a printout.
 add_solwave_test(fio_carriage_test SOURCES carriage_test.cpp LIBS solwave_fio)

@@ -183,7 +183,9 @@ TEST(Messages, ControlCharactersNeverReachTheTerminal) {
   write_file(bad, "       .0x\n");
   const std::string shown = dir() + "/bad\\x0aname\\x1b[31m.deck";
   const std::string quoted = "'" + bad + "'";
-  for (const std::string& command : {"run", "check", "plot", "analyze", "animate", "cards show"}) {
+  for (const std::string& command : {"run", "check", "plot", "analyze", "animate",
+                                     // A card of text draws as it is; as EBCDIC it is cut.
+                                     "cards show --cards ebcdic"}) {
     SCOPED_TRACE(command);
     const CommandOutcome o = sh(command + " " + quoted + " 2>&1 >/dev/null");
     EXPECT_FALSE(has_control(o.out)) << o.out;

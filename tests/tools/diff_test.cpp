@@ -170,8 +170,8 @@ TEST(Diff, ToleranceComparesThePrintedDecimalsExactly) {
       << within.report;
   const Diffed under = diff(golden, changed, 0.0000099);
   EXPECT_FALSE(under.same);
-  EXPECT_NE(under.report.find(fmt::format("  {} of 6161 values differ by more than 0.0000099; ",
-                                          moved)),
+  EXPECT_NE(under.report.find(
+                fmt::format("  {} of 6161 values differ by more than 0.0000099; ", moved)),
             std::string::npos)
       << under.report;
 }
