@@ -13,6 +13,7 @@
 
 #include "support/command.hpp"
 #include "support/files.hpp"
+#include "support/sanitized.hpp"
 
 namespace solwave::test {
 namespace {
@@ -109,8 +110,10 @@ TEST(UnreadCards, CardsShowDrawsABoundedRangeInBoundedMemory) {
     ++cards;
   EXPECT_EQ(cards, 200u);
   EXPECT_LT(picture.size(), 8u << 20);
-  EXPECT_LT(std::stol(o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1)), 100000)
-      << "KB of memory: " << o.err;
+  // Under ASan the peak resident memory is its shadow's, not solwave's.
+  if (!solwave::test::sanitized())
+    EXPECT_LT(std::stol(o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1)), 100000)
+        << "KB of memory: " << o.err;
   // Another range of the same deck; and one too wide for a browser.
   const CommandOutcome range =
       run_shell(kSolwave + " cards show --cards-from 19999 " + deck + " -o " + svg);
@@ -121,6 +124,8 @@ TEST(UnreadCards, CardsShowDrawsABoundedRangeInBoundedMemory) {
       "solwave: error: --cards-from 1 --cards-to 201: a picture draws 1 to 200 cards"));
   std::filesystem::remove(deck);
   std::filesystem::remove(svg);
+  if (solwave::test::sanitized())
+    GTEST_SKIP() << "the memory bound is not checked: under ASan the peak is its shadow's";
 }
 
 TEST(UnreadCards, CardsShowDrawsSvgOnly) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/command.hpp"
+#include "support/sanitized.hpp"
 
 namespace {
 
@@ -145,8 +146,9 @@ TEST(AnimateCommand, ChosenTimestepsAreAllItKeeps) {
   // 20,001 timesteps of 2,000 particles, two of them played: held whole,
   // they took 320 MB; under a limit of 150 MB of address space now.
   const std::string deck = long_deck("chosen", 2000, 20000);
-  const auto r = solwave::test::run_shell("prlimit --as=150000000 " + kSolwave +
-                                          " animate --timesteps 0,100 " + deck);
+  // ASan's shadow does not fit an address-space limit: there it runs without.
+  const std::string limit = solwave::test::sanitized() ? "" : "prlimit --as=150000000 ";
+  const auto r = solwave::test::run_shell(limit + kSolwave + " animate --timesteps 0,100 " + deck);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"frames\":[[0,\"0\"],[100,\"0.1\"]]"), std::string::npos);
   // --every K plays every K-th, and says so.
@@ -154,6 +156,8 @@ TEST(AnimateCommand, ChosenTimestepsAreAllItKeeps) {
   ASSERT_EQ(every.status, 0) << every.err;
   EXPECT_NE(every.out.find("every 100th printed timestep is played, 11 of 1001"),
             std::string::npos);
+  if (solwave::test::sanitized())
+    GTEST_SKIP() << "the 150 MB address-space limit is not checked: ASan's shadow does not fit it";
 }
 
 TEST(AnimateCommand, ATimestepListedTwiceIsOneFrame) {
