@@ -537,9 +537,11 @@ class PrintoutStream::Impl {
         fail_cut("a record");  // the next record after a table's last
       if (record_cut_ && record_.size() < 100 && record_.size() % 10 != 0) {
         // Cut inside a field: the whole fields before it are values, the
-        // rest is lost, and the table is cut short.
+        // rest is lost, and the table is cut short. The cut field must be
+        // one of the table's too: a record whose whole fields already end
+        // the table is longer than its last record, and gives no values.
         record_.resize(record_.size() / 10 * 10);
-        if (fields_.size() / 10 + record_.size() / 10 <= limit) take_values(record_);
+        if (fields_.size() / 10 + record_.size() / 10 < limit) take_values(record_);
         last_line = record_line_;
         consume();
         table_.complete = false;

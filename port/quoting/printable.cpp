@@ -23,7 +23,7 @@ std::string printable(std::string_view text) {
     if (byte >= 0x20 && byte < 0x7f && c != '\\') out += c;
     else append_escaped(out, byte);
   }
-  if (shown.size() < text.size()) out += fmt::format("… ({} bytes)", text.size());
+  if (shown.size() < text.size()) out += fmt::format("... ({} bytes)", text.size());
   return out;
 }
 

@@ -19,7 +19,7 @@ constexpr std::size_t kShownBytes = 200;
 // control character, a NUL, a byte of a binary file or of UTF-8) and the
 // backslash as \xNN, so that the message is one line, no escape sequence
 // reaches a terminal, and what() is not cut short at a NUL. A text longer
-// than kShownBytes is cut there and "… (N bytes)" says how long it was.
+// than kShownBytes is cut there and "... (N bytes)" says how long it was.
 std::string printable(std::string_view text);
 
 // The control characters of text (bytes below 0x20, and DEL) as \xNN, all

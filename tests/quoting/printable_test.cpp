@@ -28,20 +28,20 @@ TEST(Printable, EveryOtherByteAndTheBackslashAreEscapedOnce) {
 TEST(Printable, ALongTextIsCutAndItsLengthSaid) {
   const std::string shown(kShownBytes, 'a');
   EXPECT_EQ(printable(shown), shown);
-  EXPECT_EQ(printable(shown + "b"), shown + "… (201 bytes)");
+  EXPECT_EQ(printable(shown + "b"), shown + "... (201 bytes)");
   EXPECT_EQ(printable(std::string(100000, 'x')),
-            std::string(kShownBytes, 'x') + "… (100000 bytes)");
+            std::string(kShownBytes, 'x') + "... (100000 bytes)");
   // The limit counts the text's bytes, not their escapes.
   const std::string zeros(1000, '\0');
   std::string escaped;
   for (std::size_t i = 0; i < kShownBytes; ++i) escaped += "\\x00";
-  EXPECT_EQ(printable(zeros), escaped + "… (1000 bytes)");
+  EXPECT_EQ(printable(zeros), escaped + "... (1000 bytes)");
 }
 
 TEST(Printable, ItsOutputIsOneLineOfPrintableBytes) {
   std::string every;
   for (int byte = 0; byte < 256; ++byte) every += static_cast<char>(byte);
-  // Under the limit, which adds its "…".
+  // Under the limit, which adds its "...".
   for (char c : printable(every.substr(0, kShownBytes)) + printable(every.substr(kShownBytes))) {
     const auto byte = static_cast<unsigned char>(c);
     EXPECT_TRUE(byte >= 0x20 && byte < 0x7f) << int(byte);
@@ -49,7 +49,7 @@ TEST(Printable, ItsOutputIsOneLineOfPrintableBytes) {
 }
 
 TEST(WithoutControls, OnlyControlCharactersAreEscaped) {
-  EXPECT_EQ(without_controls("a\\x00 b… (3 bytes) \xc3\xa9"), "a\\x00 b… (3 bytes) \xc3\xa9");
+  EXPECT_EQ(without_controls("a\\x00 b... (3 bytes) \xc3\xa9"), "a\\x00 b... (3 bytes) \xc3\xa9");
   EXPECT_EQ(without_controls(std::string("x\ny\x1b[2J\x7f\0", 9)), "x\\x0ay\\x1b[2J\\x7f\\x00");
 }
 

@@ -212,7 +212,7 @@ TEST(Messages, ALongValueIsCutAndItsLengthSaid) {
   const CommandOutcome o = solwave({"run", "--threads", value + "x"});
   EXPECT_EQ(o.status, 2);
   EXPECT_LT(o.err.size(), 1000u);
-  EXPECT_NE(o.err.find("… (100001 bytes)"), std::string::npos) << o.err.substr(0, 400);
+  EXPECT_NE(o.err.find("... (100001 bytes)"), std::string::npos) << o.err.substr(0, 400);
   const CommandOutcome option = solwave({"run", "--" + value});
   EXPECT_EQ(option.status, 2);
   EXPECT_LT(option.err.size(), 1000u) << option.err.substr(0, 400);
